@@ -1,0 +1,29 @@
+//! Printing a result as a table.
+
+use pathmodes::ModeSet;
+
+/// The modes as a table, and a summary line.
+pub fn print_mode_table(set: &ModeSet) {
+    println!("{:>4}  {:>10}  {:>7}  {:>9}", "mode", "cost", "states", "converged");
+    for (i, m) in set.modes.iter().enumerate() {
+        println!(
+            "{:>4}  {:>10.4}  {:>7}  {:>9}",
+            i,
+            m.cost,
+            m.states.len(),
+            if m.converged { "yes" } else { "no" }
+        );
+    }
+    let converged = set.modes.iter().filter(|m| m.converged).count();
+    println!(
+        "{}: {} modes ({} converged) on the {} in {:.3} s; roadmap {} vertices, {} edges; stopped: {}",
+        set.problem,
+        set.modes.len(),
+        converged,
+        set.space,
+        set.time_s,
+        set.roadmap.vertices,
+        set.roadmap.edges,
+        set.termination
+    );
+}

@@ -1,0 +1,101 @@
+//! The one error type of the crate.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in `pathmodes`, with the context a user needs to fix it.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating-system error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A problem file could not be parsed.
+    #[error("{path}: {message}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// What the parser said (with line and column where it knows them).
+        message: String,
+    },
+    /// A problem is well-formed but does not make sense.
+    #[error("invalid problem: {message}")]
+    InvalidProblem {
+        /// What is wrong.
+        message: String,
+    },
+    /// A state has the wrong number of coordinates for its space.
+    #[error("{what}: expected {expected} coordinates for a {space} state, got {got}")]
+    Dimension {
+        /// Which state (e.g. "start").
+        what: String,
+        /// The space kind.
+        space: String,
+        /// Coordinates the space needs.
+        expected: usize,
+        /// Coordinates given.
+        got: usize,
+    },
+    /// A start or goal state lies outside the space's bounds.
+    #[error("{what} {state:?} is out of bounds of the {space} space")]
+    OutOfBounds {
+        /// Which state (e.g. "start").
+        what: String,
+        /// Its coordinates.
+        state: Vec<f64>,
+        /// The space kind.
+        space: String,
+    },
+    /// A start or goal state is in collision.
+    #[error("{what} {state:?} is in collision with {obstacle}")]
+    InCollision {
+        /// Which state (e.g. "start").
+        what: String,
+        /// Its coordinates.
+        state: Vec<f64>,
+        /// A description of the obstacle it hits.
+        obstacle: String,
+    },
+    /// An unknown space kind was named.
+    #[error("unknown space kind {kind:?}; known kinds: {known}")]
+    UnknownSpace {
+        /// The kind that was asked for.
+        kind: String,
+        /// The kinds that exist.
+        known: String,
+    },
+    /// A result could not be serialized.
+    #[error("cannot serialize {what}: {message}")]
+    Serialize {
+        /// What was being written.
+        what: String,
+        /// The serializer's message.
+        message: String,
+    },
+}
+
+/// `Result` with the crate's [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl Error {
+    /// The process exit code the `pathmodes` binary uses for this error.
+    ///
+    /// | code | meaning |
+    /// |---|---|
+    /// | 0 | success |
+    /// | 1 | any other failure |
+    /// | 2 | bad command line (unknown flag, missing argument) |
+    /// | 3 | bad input: a file that does not parse or a problem that makes no sense |
+    /// | 4 | a file could not be read or written |
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Error::Io { .. } => 4,
+            Error::Serialize { .. } => 1,
+            _ => 3,
+        }
+    }
+}

@@ -1,0 +1,22 @@
+//! Reading problem files and writing results.
+
+mod atomic;
+mod problem_file;
+
+pub use atomic::write_atomic;
+pub use problem_file::{AnyProblem, Expect, LoadedProblem, ProblemFile, load_problem, parse_problem};
+
+/// Run `$body` with `$p` bound to the typed [`Problem`](crate::problem::Problem) inside
+/// an [`AnyProblem`], whatever its space.
+#[macro_export]
+macro_rules! with_problem {
+    ($any:expr, $p:ident => $body:expr) => {
+        match $any {
+            $crate::io::AnyProblem::Plane($p) => $body,
+            $crate::io::AnyProblem::Sphere($p) => $body,
+            $crate::io::AnyProblem::Torus($p) => $body,
+            $crate::io::AnyProblem::Mobius($p) => $body,
+            $crate::io::AnyProblem::Klein($p) => $body,
+        }
+    };
+}

@@ -1,0 +1,22 @@
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod io;
+pub mod modes;
+pub mod optimize;
+pub mod problem;
+pub mod roadmap;
+pub mod space;
+pub mod validity;
+
+pub use error::{Error, Result};
+pub use modes::{Estimator, ModeSet, Termination};
+pub use problem::{PlannerParams, Problem};
+
+/// The traits a user needs in scope.
+pub mod prelude {
+    pub use crate::optimize::PathOptimizer;
+    pub use crate::space::StateSpace;
+    pub use crate::validity::StateValidity;
+}

@@ -1,0 +1,116 @@
+//! [`Estimator`]: the multi-mode estimation loop (roadmap ⇄ mode database ⇄ optimizer).
+
+use super::{Estimate, ModeDatabase, Termination};
+use crate::optimize::{PathOptimizer, Simplifier};
+use crate::problem::Problem;
+use crate::roadmap::SparseRoadmap;
+use crate::space::{PlannerRng, StateSpace};
+use rand::SeedableRng;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+/// Runs multi-mode estimation on a problem.
+///
+/// ```
+/// use pathmodes::modes::{Estimator, Termination};
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::{Circle, PlaneObstacles};
+/// let world = PlaneObstacles {
+///     circles: vec![Circle { center: [5.0, 5.0], radius: 1.5 }],
+///     ..Default::default()
+/// };
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let params = PlannerParams { max_failures: 500, ..Default::default() };
+/// let problem = Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], params).unwrap();
+/// let estimate = Estimator::new(&problem).run();
+/// assert_eq!(estimate.termination, Termination::Converged);
+/// assert_eq!(estimate.modes.len(), 2); // above and below the disc
+/// ```
+pub struct Estimator<'a, S: StateSpace> {
+    problem: &'a Problem<S>,
+    optimizer: Box<dyn PathOptimizer<S> + 'a>,
+    interrupt: Option<Arc<AtomicBool>>,
+}
+
+impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
+    /// An estimator with the default optimizer ([`Simplifier`]).
+    pub fn new(problem: &'a Problem<S>) -> Self {
+        Self {
+            problem,
+            optimizer: Box::new(Simplifier::default()),
+            interrupt: None,
+        }
+    }
+
+    /// Use another single-mode optimizer.
+    pub fn with_optimizer(mut self, optimizer: impl PathOptimizer<S> + 'a) -> Self {
+        self.optimizer = Box::new(optimizer);
+        self
+    }
+
+    /// Stop (and return what was found) as soon as `flag` becomes true.
+    pub fn with_interrupt(mut self, flag: Arc<AtomicBool>) -> Self {
+        self.interrupt = Some(flag);
+        self
+    }
+
+    /// Run until converged, the time limit, the iteration cap or an interrupt.
+    pub fn run(&self) -> Estimate<S> {
+        let problem = self.problem;
+        let params = &problem.params;
+        let started = Instant::now();
+        let mut roadmap = SparseRoadmap::new(problem);
+        let mut database = ModeDatabase::new(problem);
+        let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
+        let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x5eed_0f_da7a_ba5e);
+        let mut iterations = 0u64;
+        let termination = loop {
+            if let Some(t) = self.stop_condition(started, iterations) {
+                break t;
+            }
+            let roadmap_done = roadmap.converged();
+            if roadmap_done && database.all_converged() {
+                break Termination::Converged;
+            }
+            if !roadmap_done {
+                let outcome = roadmap.step(problem, &mut sample_rng);
+                for path in outcome.proposals {
+                    database.propose(problem, &*self.optimizer, path);
+                }
+            }
+            database.step(problem, &*self.optimizer, &mut pick_rng);
+            iterations += 1;
+        };
+        Estimate {
+            modes: database.into_modes(),
+            termination,
+            time_s: started.elapsed().as_secs_f64(),
+            roadmap: roadmap.stats(),
+            iterations,
+        }
+    }
+
+    fn stop_condition(&self, started: Instant, iterations: u64) -> Option<Termination> {
+        let params = &self.problem.params;
+        if self
+            .interrupt
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::Relaxed))
+        {
+            return Some(Termination::Interrupted);
+        }
+        if params.max_iterations.is_some_and(|cap| iterations >= cap) {
+            return Some(Termination::Iterations);
+        }
+        // Reading the clock costs ~20 ns; checking it every iteration is fine.
+        if params
+            .time_limit
+            .is_some_and(|limit| started.elapsed().as_secs_f64() >= limit)
+        {
+            return Some(Termination::TimeLimit);
+        }
+        None
+    }
+}

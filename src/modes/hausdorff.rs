@@ -1,0 +1,95 @@
+//! Hausdorff distance between paths, on densely interpolated points.
+
+use crate::space::StateSpace;
+
+/// How two paths are compared for equivalence.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Equivalence {
+    /// The symmetric Hausdorff distance `max(h(A, B), h(B, A))`: a true metric on paths,
+    /// so "closer than ε" means every point of each path is near the other.
+    #[default]
+    Symmetric,
+    /// The original code's looser test, `min(h(A, B), h(B, A))`: a path that stays near
+    /// part of another counts as the same, which merges more (and can merge distinct
+    /// modes that share a long stretch).
+    MinDirected,
+}
+
+/// Points along `path` with consecutive points at most `step` apart (end points kept).
+pub fn densify<S: StateSpace>(space: &S, path: &[S::State], step: f64) -> Vec<S::State> {
+    let mut out = Vec::with_capacity(path.len() * 2);
+    if let Some(first) = path.first() {
+        out.push(first.clone());
+    }
+    for w in path.windows(2) {
+        let d = space.distance(&w[0], &w[1]);
+        let n = (d / step).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            out.push(space.interpolate(&w[0], &w[1], k as f64 / n as f64));
+        }
+    }
+    out
+}
+
+/// Directed Hausdorff distance `h(A, B) = max_a min_b d(a, b)`, stopping early once it is
+/// known to be at least `cutoff` (it then returns a value ≥ `cutoff`).
+pub fn directed_hausdorff<S: StateSpace>(
+    space: &S,
+    a: &[S::State],
+    b: &[S::State],
+    cutoff: f64,
+) -> f64 {
+    let mut worst = 0.0f64;
+    for p in a {
+        let mut best = f64::INFINITY;
+        for q in b {
+            let d = space.distance(p, q);
+            if d < best {
+                best = d;
+                if best <= worst {
+                    break; // cannot raise the maximum
+                }
+            }
+        }
+        worst = worst.max(best);
+        if worst >= cutoff {
+            return worst;
+        }
+    }
+    worst
+}
+
+/// Hausdorff distance of the chosen kind between two densified paths, exact below
+/// `cutoff` (a value ≥ `cutoff` means "at least `cutoff`").
+///
+/// ```
+/// use pathmodes::modes::{Equivalence, densify, hausdorff};
+/// use pathmodes::space::Plane;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let a = densify(&plane, &[[0.0, 0.0], [4.0, 0.0]], 0.01);
+/// let b = densify(&plane, &[[0.0, 1.0], [4.0, 1.0]], 0.01);
+/// let h = hausdorff(&plane, &a, &b, Equivalence::Symmetric, f64::INFINITY);
+/// assert!((h - 1.0).abs() < 1e-9);
+/// ```
+pub fn hausdorff<S: StateSpace>(
+    space: &S,
+    a: &[S::State],
+    b: &[S::State],
+    kind: Equivalence,
+    cutoff: f64,
+) -> f64 {
+    match kind {
+        Equivalence::Symmetric => {
+            let ab = directed_hausdorff(space, a, b, cutoff);
+            if ab >= cutoff {
+                return ab;
+            }
+            ab.max(directed_hausdorff(space, b, a, cutoff))
+        }
+        Equivalence::MinDirected => {
+            let ab = directed_hausdorff(space, a, b, f64::INFINITY);
+            ab.min(directed_hausdorff(space, b, a, ab))
+        }
+    }
+}

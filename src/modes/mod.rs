@@ -1,0 +1,15 @@
+//! The mode database, path equivalence, and the estimator loop.
+
+mod database;
+mod estimator;
+mod hausdorff;
+mod mode;
+mod mode_set;
+mod termination;
+
+pub use database::ModeDatabase;
+pub use estimator::Estimator;
+pub use hausdorff::{Equivalence, densify, directed_hausdorff, hausdorff};
+pub use mode::Mode;
+pub use mode_set::{Estimate, ModeRecord, ModeSet};
+pub use termination::Termination;

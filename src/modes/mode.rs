@@ -1,0 +1,65 @@
+//! One mode of the database: a path under optimization and its convergence bookkeeping.
+
+use super::densify;
+use crate::problem::{Path, Problem};
+use crate::space::StateSpace;
+
+/// A path in the mode database.
+#[derive(Clone, Debug)]
+pub struct Mode<S: StateSpace> {
+    /// Stable identifier (order of insertion); seeds this mode's optimizer iterations.
+    pub id: u64,
+    /// The current path.
+    pub path: Path<S>,
+    /// Its cost (length).
+    pub cost: f64,
+    /// Optimizer iterations applied so far.
+    pub iterations: u64,
+    /// Consecutive iterations whose cost change was at most ε_E.
+    pub stable: u32,
+    /// Whether `stable` has reached N_E.
+    pub converged: bool,
+    /// The path densified for Hausdorff tests.
+    pub(crate) dense: Vec<S::State>,
+}
+
+impl<S: StateSpace> Mode<S> {
+    /// A fresh, unconverged mode.
+    pub fn new(problem: &Problem<S>, id: u64, path: Path<S>, step: f64) -> Self {
+        let cost = problem.path_cost(&path);
+        let dense = densify(&problem.space, &path, step);
+        Self {
+            id,
+            path,
+            cost,
+            iterations: 0,
+            stable: 0,
+            converged: false,
+            dense,
+        }
+    }
+
+    /// Replace the path after one optimizer iteration and update convergence.
+    pub(crate) fn update(
+        &mut self,
+        problem: &Problem<S>,
+        path: Path<S>,
+        step: f64,
+        epsilon_e: f64,
+        n_e: u32,
+    ) {
+        let cost = problem.path_cost(&path);
+        if (self.cost - cost).abs() <= epsilon_e {
+            self.stable += 1;
+        } else {
+            self.stable = 0;
+        }
+        self.iterations += 1;
+        self.converged = self.stable >= n_e;
+        if path != self.path {
+            self.dense = densify(&problem.space, &path, step);
+            self.path = path;
+        }
+        self.cost = cost;
+    }
+}

@@ -1,0 +1,93 @@
+//! [`ModeSet`]: the result of a run, as written to JSON.
+
+use super::{Mode, Termination, densify};
+use crate::problem::Problem;
+use crate::roadmap::RoadmapStats;
+use crate::space::StateSpace;
+use serde::{Deserialize, Serialize};
+
+/// One mode as reported: its cost, whether it converged, its states (coordinates of the
+/// space, densely interpolated) and their 3-D points.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ModeRecord {
+    /// Path length in the space's metric.
+    pub cost: f64,
+    /// Whether the optimizer had converged on it.
+    pub converged: bool,
+    /// Optimizer iterations applied.
+    pub iterations: u64,
+    /// State coordinates along the path.
+    pub states: Vec<Vec<f64>>,
+    /// The 3-D embedding of each state (z = 0 on the plane).
+    pub points: Vec<[f64; 3]>,
+}
+
+/// The result of one estimation run: the JSON written by `pathmodes run --json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ModeSet {
+    /// Problem name.
+    pub problem: String,
+    /// Space kind.
+    pub space: String,
+    /// Seed used.
+    pub seed: u64,
+    /// What stopped the run.
+    pub termination: Termination,
+    /// Whether roadmap and every mode converged.
+    pub converged: bool,
+    /// Wall-clock time of the run in seconds.
+    pub time_s: f64,
+    /// Final roadmap size.
+    pub roadmap: RoadmapStats,
+    /// Estimator iterations (roadmap samples plus database steps).
+    pub iterations: u64,
+    /// The modes, cheapest first.
+    pub modes: Vec<ModeRecord>,
+}
+
+/// The full result of a run, with the modes' paths in the space's own state type.
+pub struct Estimate<S: StateSpace> {
+    /// The modes, cheapest first.
+    pub modes: Vec<Mode<S>>,
+    /// What stopped the run.
+    pub termination: Termination,
+    /// Wall-clock time in seconds.
+    pub time_s: f64,
+    /// Final roadmap size.
+    pub roadmap: RoadmapStats,
+    /// Estimator iterations.
+    pub iterations: u64,
+}
+
+impl<S: StateSpace> Estimate<S> {
+    /// The serializable summary; each path is interpolated so that consecutive states are
+    /// at most 1% of the space's extent apart (for drawing).
+    pub fn to_mode_set(&self, problem: &Problem<S>) -> ModeSet {
+        let step = 0.01 * problem.space.maximum_extent();
+        let modes = self
+            .modes
+            .iter()
+            .map(|m| {
+                let dense = densify(&problem.space, &m.path, step);
+                ModeRecord {
+                    cost: m.cost,
+                    converged: m.converged,
+                    iterations: m.iterations,
+                    states: dense.iter().map(|s| problem.space.coordinates(s)).collect(),
+                    points: dense.iter().map(|s| problem.space.embed(s)).collect(),
+                }
+            })
+            .collect();
+        ModeSet {
+            problem: problem.name.clone(),
+            space: problem.space.kind().to_string(),
+            seed: problem.params.seed,
+            termination: self.termination,
+            converged: self.termination == Termination::Converged,
+            time_s: self.time_s,
+            roadmap: self.roadmap,
+            iterations: self.iterations,
+            modes,
+        }
+    }
+}

@@ -1,0 +1,127 @@
+//! The corner-cutting pass.
+
+use super::improves;
+use crate::problem::{Path, Problem};
+use crate::space::StateSpace;
+
+/// Deterministic partial shortcuts around each bend: vertex `v` between `a` and `b` is
+/// replaced by two states `p` on `v → a` and `q` on `v → b`, both at distance `δ` from
+/// `v`, joined by the cut `p → q`.
+///
+/// `δ` starts at half the shorter of the two segments and halves until the cut and both
+/// shortened segments are valid, or the cut would gain at most `min_gain` (the gain
+/// shrinks with `δ`), or `δ` falls below `min_length`. This frees vertices pinned against
+/// an obstacle, where both segments already touch it so that no move of the vertex alone
+/// is valid; random shortcuts find such short cuts only rarely. A vertex is cut only while
+/// the path has fewer than `max_vertices` vertices. Returns the number of cuts.
+///
+/// ```
+/// use pathmodes::optimize::passes::cut_corners;
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::AlwaysValid;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 1.0], PlannerParams::default())
+///     .unwrap();
+/// let mut path = vec![[1.0, 1.0], [5.0, 3.0], [9.0, 1.0]];
+/// assert_eq!(cut_corners(&p, &mut path, 0.0, 0.01, 100), 1);
+/// assert_eq!(path.len(), 4);
+/// assert!(p.path_cost(&path) < 2.0 * 20f64.sqrt());
+/// ```
+pub fn cut_corners<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    min_gain: f64,
+    min_length: f64,
+    max_vertices: usize,
+) -> usize {
+    let space = &problem.space;
+    let min_length = min_length.max(f64::MIN_POSITIVE);
+    let mut cuts = 0;
+    let mut i = 1;
+    while i + 1 < path.len() && path.len() < max_vertices {
+        let (a, v, b) = (&path[i - 1], &path[i], &path[i + 1]);
+        let (la, lb) = (space.distance(a, v), space.distance(v, b));
+        let old = la + lb;
+        // Dropping v altogether gains the most; no cut can gain more.
+        let chord = space.distance(a, b);
+        if !improves(chord, old) || old - chord <= min_gain {
+            i += 1;
+            continue;
+        }
+        let mut delta = 0.5 * la.min(lb);
+        let mut found = None;
+        while delta >= min_length {
+            let p = space.interpolate(v, a, delta / la);
+            let q = space.interpolate(v, b, delta / lb);
+            let new = space.distance(a, &p) + space.distance(&p, &q) + space.distance(&q, b);
+            if !improves(new, old) || old - new <= min_gain {
+                break; // smaller cuts gain even less
+            }
+            if problem.check_motion(&p, &q)
+                && problem.check_motion(a, &p)
+                && problem.check_motion(&q, b)
+            {
+                found = Some((p, q));
+                break;
+            }
+            delta *= 0.5;
+        }
+        match found {
+            Some((p, q)) => {
+                path[i] = p;
+                path.insert(i + 1, q);
+                cuts += 1;
+                i += 2;
+            }
+            None => i += 1,
+        }
+    }
+    cuts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{assert_invariants, world, zigzag};
+    use super::*;
+
+    #[test]
+    fn frees_a_vertex_pinned_against_the_disc() {
+        let p = world();
+        // The apex of the two tangents from (1, 5) and (9, 5), lifted a hair: moving the
+        // apex alone toward the chord is blocked, cutting the corner is not.
+        let apex = 5.0 + 4.0 * (0.25f64).asin().tan() + 1e-3;
+        let before = vec![[1.0, 5.0], [5.0, apex], [9.0, 5.0]];
+        let mut path = before.clone();
+        assert_eq!(cut_corners(&p, &mut path, 1e-6, 1e-4, 100), 1);
+        assert_eq!(path.len(), 4);
+        assert!(p.path_cost(&path) < p.path_cost(&before) - 1e-3);
+        assert_invariants(&p, &before, &path);
+    }
+
+    #[test]
+    fn keeps_invariants_and_the_vertex_cap() {
+        let p = world();
+        let before = zigzag();
+        let mut path = before.clone();
+        assert!(cut_corners(&p, &mut path, 0.0, 1e-3, 100) > 0);
+        assert_invariants(&p, &before, &path);
+        let mut capped = before.clone();
+        cut_corners(&p, &mut capped, 0.0, 1e-3, before.len() + 3);
+        assert_eq!(capped.len(), before.len() + 3);
+        assert_invariants(&p, &before, &capped);
+    }
+
+    #[test]
+    fn leaves_straight_vertices_and_small_gains_alone() {
+        let p = world();
+        let straight = vec![[1.0, 1.0], [2.0, 1.0], [3.0, 1.0]];
+        let mut path = straight.clone();
+        assert_eq!(cut_corners(&p, &mut path, 0.0, 1e-3, 100), 0);
+        assert_eq!(path, straight);
+        let bend = vec![[1.0, 1.0], [2.0, 1.01], [3.0, 1.0]];
+        let mut path = bend.clone();
+        assert_eq!(cut_corners(&p, &mut path, 1e-3, 1e-3, 100), 0);
+        assert_eq!(path, bend);
+    }
+}

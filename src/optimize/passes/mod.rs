@@ -1,0 +1,130 @@
+//! The [`Simplifier`](super::Simplifier)'s passes, one per file, in the spirit of OMPL's
+//! `PathSimplifier`.
+//!
+//! Every pass edits a path in place and
+//! - keeps its end points (the first and last state are never touched);
+//! - motion-checks every segment it creates with [`Problem::check_motion`], in path order
+//!   (as [`Problem::check_path`] does), so a valid path stays valid and no segment jumps
+//!   over an obstacle;
+//! - never increases the path's cost: a move is kept only when it lowers the cost of the
+//!   part of the path it changes by more than [`MIN_GAIN`] (relative), so that no work is
+//!   spent on, and no churn caused by, moves that gain only rounding noise; the one
+//!   cost-neutral edit, splitting a segment, is allowed a relative slack of [`ROUNDING`].
+//!
+//! Each pass returns how many edits it made.
+//!
+//! | pass | what it does |
+//! |---|---|
+//! | [`subdivide`] | splits long segments (bounded vertex count) |
+//! | [`perturb`] | random local moves of single vertices, shrinking radius |
+//! | [`shortcut`] | random shortcuts between points inside segments (OMPL's `shortcutPath`) |
+//! | [`reduce`] | greedy sweep dropping vertices whose neighbours see each other |
+//! | [`collapse`] | cuts out loops between close vertices |
+//! | [`cut_corners`] | deterministic partial shortcuts around each bend |
+//! | [`smooth`] | moves vertices toward the midpoint of their neighbours |
+//!
+//! [`Problem::check_motion`]: crate::problem::Problem::check_motion
+//! [`Problem::check_path`]: crate::problem::Problem::check_path
+
+mod collapse;
+mod cut;
+mod perturb;
+mod reduce;
+mod shortcut;
+mod smooth;
+mod subdivide;
+
+pub use collapse::collapse;
+pub use cut::cut_corners;
+pub use perturb::perturb;
+pub use reduce::reduce;
+pub use shortcut::shortcut;
+pub use smooth::smooth;
+pub use subdivide::subdivide;
+
+/// Relative slack allowed, for floating-point rounding, when a cost-neutral edit (a split
+/// segment) is compared with what it replaces.
+pub const ROUNDING: f64 = 1e-14;
+
+/// Smallest relative gain for which a pass changes the path: a vertex lying on the
+/// segment of its neighbours (up to rounding) is neither dropped nor moved.
+pub const MIN_GAIN: f64 = 1e-12;
+
+/// Whether `new` is not costlier than `old`, up to [`ROUNDING`].
+pub(crate) fn not_costlier(new: f64, old: f64) -> bool {
+    new <= old + ROUNDING * old.abs()
+}
+
+/// Whether `new` is cheaper than `old` by more than [`MIN_GAIN`] of it.
+pub(crate) fn improves(new: f64, old: f64) -> bool {
+    new < old - MIN_GAIN * old.abs()
+}
+
+/// How much longer the way through `v` is than the segment `a → b`: zero (up to
+/// rounding) when `v` lies on that segment, so that no move of `v` can shorten the path.
+pub(crate) fn excess<S: crate::space::StateSpace>(
+    space: &S,
+    a: &S::State,
+    v: &S::State,
+    b: &S::State,
+) -> f64 {
+    space.distance(a, v) + space.distance(v, b) - space.distance(a, b)
+}
+
+#[cfg(test)]
+pub(crate) mod fixtures {
+    //! Small worlds shared by the passes' unit tests.
+
+    use crate::problem::{Path, PlannerParams, Problem};
+    use crate::space::{Plane, StateSpace};
+    use crate::validity::{Circle, PlaneObstacles, Polygon};
+
+    /// A 10×10 plane with a unit disc at its centre and a small square at (7.5, 2.5).
+    pub fn world() -> Problem<Plane> {
+        let obstacles = PlaneObstacles {
+            circles: vec![Circle {
+                center: [5.0, 5.0],
+                radius: 1.0,
+            }],
+            polygons: vec![
+                Polygon::new(vec![[7.0, 2.0], [8.0, 2.0], [8.0, 3.0], [7.0, 3.0]]).unwrap(),
+            ],
+            robot_radius: 0.0,
+        };
+        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+        Problem::new(
+            "fixture",
+            plane,
+            obstacles,
+            [1.0, 5.0],
+            [9.0, 5.0],
+            PlannerParams::default(),
+        )
+        .unwrap()
+    }
+
+    /// A valid zig-zag path from (1, 5) over the disc to (9, 5).
+    pub fn zigzag() -> Path<Plane> {
+        let mut path = vec![[1.0, 5.0]];
+        for k in 1..16 {
+            let x = 1.0 + 0.5 * k as f64;
+            let y = 7.0 + if k % 2 == 0 { 0.6 } else { -0.4 };
+            path.push([x, y]);
+        }
+        path.push([9.0, 5.0]);
+        path
+    }
+
+    /// Asserts the invariants every pass keeps.
+    pub fn assert_invariants(
+        problem: &Problem<Plane>,
+        before: &[<Plane as StateSpace>::State],
+        after: &[<Plane as StateSpace>::State],
+    ) {
+        assert!(problem.check_path(after), "invalid path {after:?}");
+        assert_eq!(before.first(), after.first());
+        assert_eq!(before.last(), after.last());
+        let (c0, c1) = (problem.path_cost(before), problem.path_cost(after));
+        assert!(c1 <= c0 * (1.0 + 1e-12), "cost went up: {c0} -> {c1}");
+    }
+}

@@ -1,0 +1,155 @@
+//! The reduce-vertices pass.
+
+use super::improves;
+use crate::problem::{Path, Problem};
+use crate::space::StateSpace;
+
+/// Drop redundant vertices, deterministically, in two phases.
+///
+/// 1. Top-down bisection: if the segment joining the ends of a sub-path is valid and
+///    shorter, it replaces the sub-path; otherwise the sub-path is split at its middle
+///    vertex and both halves are tried. Valid segments are accepted as soon as found, so
+///    a jagged path costs about one check of its length plus quickly failing checks.
+/// 2. One greedy sweep from start to goal: a vertex is dropped whenever the segment from
+///    the last kept vertex to the vertex after it is valid and shorter; repeated drops
+///    from the same kept vertex make this a forward "string pulling".
+///
+/// "Shorter" means by more than [`MIN_GAIN`](super::MIN_GAIN): a vertex on the segment of
+/// its neighbours is kept, so that [`subdivide`](super::subdivide)'s vertices stay where
+/// nothing is to be gained instead of being dropped and re-added every iteration. A vertex
+/// equal to a neighbour is dropped (the segment left is one of the path's). Returns the
+/// number of vertices dropped.
+///
+/// ```
+/// use pathmodes::optimize::passes::reduce;
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::AlwaysValid;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 1.0], PlannerParams::default())
+///     .unwrap();
+/// let mut path = vec![[1.0, 1.0], [3.0, 4.0], [5.0, 1.0], [7.0, 2.0], [9.0, 1.0]];
+/// assert_eq!(reduce(&p, &mut path), 3);
+/// assert_eq!(path, vec![[1.0, 1.0], [9.0, 1.0]]);
+/// ```
+pub fn reduce<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) -> usize {
+    let n = path.len();
+    if n < 3 {
+        return 0;
+    }
+    bisect(problem, path);
+    sweep(problem, path);
+    n - path.len()
+}
+
+/// Phase 1 of [`reduce`].
+fn bisect<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
+    let space = &problem.space;
+    let n = path.len();
+    // cum[k]: length of the path up to vertex k.
+    let mut cum = Vec::with_capacity(n);
+    let mut total = 0.0;
+    cum.push(0.0);
+    for w in path.windows(2) {
+        total += space.distance(&w[0], &w[1]);
+        cum.push(total);
+    }
+    let mut keep = vec![true; n];
+    // Sub-paths (i, j), i + 1 < j, depth first from the start so that the order of checks
+    // is fixed.
+    let mut stack = vec![(0, n - 1)];
+    while let Some((i, j)) = stack.pop() {
+        let (a, b) = (&path[i], &path[j]);
+        if !improves(space.distance(a, b), cum[j] - cum[i]) {
+            continue; // the sub-path runs along its chord: nothing to gain inside
+        }
+        if problem.check_motion(a, b) {
+            keep[i + 1..j].iter_mut().for_each(|k| *k = false);
+        } else if j - i > 2 {
+            let mid = (i + j) / 2;
+            stack.push((mid, j));
+            stack.push((i, mid));
+        }
+    }
+    let mut k = 0;
+    path.retain(|_| {
+        k += 1;
+        keep[k - 1]
+    });
+}
+
+/// Phase 2 of [`reduce`].
+fn sweep<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
+    let n = path.len();
+    if n < 3 {
+        return;
+    }
+    let space = &problem.space;
+    let mut out: Vec<S::State> = Vec::with_capacity(n);
+    out.push(path[0].clone());
+    // Length of the segment from the last kept vertex to path[k].
+    let mut to_current = space.distance(&path[0], &path[1]);
+    for k in 1..n - 1 {
+        let anchor = out.last().expect("out starts with the start");
+        let (v, next) = (&path[k], &path[k + 1]);
+        let after = space.distance(v, next);
+        let direct = space.distance(anchor, next);
+        if v == anchor || v == next {
+            to_current = if v == anchor { after } else { to_current };
+        } else if improves(direct, to_current + after) && problem.check_motion(anchor, next) {
+            to_current = direct;
+        } else {
+            out.push(v.clone());
+            to_current = after;
+        }
+    }
+    out.push(path[n - 1].clone());
+    *path = out;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{assert_invariants, world, zigzag};
+    use super::*;
+
+    #[test]
+    fn pulls_the_zigzag_tight_but_not_through_the_disc() {
+        let p = world();
+        let before = zigzag();
+        let mut path = before.clone();
+        let dropped = reduce(&p, &mut path);
+        assert!(dropped > 0);
+        assert!(path.len() >= 3, "the straight line crosses the disc");
+        assert_invariants(&p, &before, &path);
+    }
+
+    #[test]
+    fn keeps_collinear_vertices_and_drops_duplicates() {
+        let p = world();
+        let before = vec![[1.0, 1.0], [2.0, 1.0], [3.0, 1.0], [4.0, 1.0]];
+        let mut path = before.clone();
+        assert_eq!(reduce(&p, &mut path), 0);
+        assert_eq!(path, before);
+        let before = vec![
+            [1.0, 1.0],
+            [1.0, 1.0],
+            [2.0, 1.5],
+            [2.0, 1.5],
+            [4.0, 1.0],
+            [4.0, 1.0],
+        ];
+        let mut path = before.clone();
+        reduce(&p, &mut path);
+        assert_eq!(path, vec![[1.0, 1.0], [4.0, 1.0]]);
+        assert_invariants(&p, &before, &path);
+    }
+
+    #[test]
+    fn keeps_vertices_needed_around_an_obstacle() {
+        let p = world();
+        let before = vec![[1.0, 5.0], [5.0, 7.0], [9.0, 5.0]];
+        let mut path = before.clone();
+        assert_eq!(reduce(&p, &mut path), 0);
+        assert_eq!(path, before);
+    }
+}

@@ -1,0 +1,108 @@
+//! The smoothing pass.
+
+use super::improves;
+use crate::problem::{Path, Problem};
+use crate::space::StateSpace;
+
+/// B-spline-like smoothing (in the spirit of OMPL's `smoothBSpline`), made monotone:
+/// in each of `rounds` sweeps, every interior vertex moves toward the midpoint of its two
+/// neighbours, by the largest fraction among 1, 1/2, 1/4, … (down to `2^-halvings`) that
+/// keeps both of its segments valid and shortens them (by more than
+/// [`MIN_GAIN`](super::MIN_GAIN)); vertices on the segment of their neighbours are skipped.
+///
+/// In a Euclidean (or locally Euclidean) metric the length of the two segments is convex
+/// along the way to the midpoint, where it is smallest, so every fraction shortens them;
+/// the halving therefore only searches for validity, and a vertex pressed against an
+/// obstacle gets at least halfway to its contact point per sweep. Deterministic. Returns
+/// the number of moves.
+///
+/// ```
+/// use pathmodes::optimize::passes::smooth;
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::AlwaysValid;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 1.0], PlannerParams::default())
+///     .unwrap();
+/// let mut path = vec![[1.0, 1.0], [5.0, 3.0], [9.0, 1.0]];
+/// assert_eq!(smooth(&p, &mut path, 1, 4), 1);
+/// assert_eq!(path[1], [5.0, 1.0]);
+/// ```
+pub fn smooth<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    rounds: usize,
+    halvings: u32,
+) -> usize {
+    let n = path.len();
+    if n < 3 {
+        return 0;
+    }
+    let space = &problem.space;
+    let mut moves = 0;
+    for _ in 0..rounds {
+        let mut moved = false;
+        for i in 1..n - 1 {
+            let (a, v, b) = (&path[i - 1], &path[i], &path[i + 1]);
+            let old = space.distance(a, v) + space.distance(v, b);
+            if !improves(space.distance(a, b), old) {
+                continue; // nothing to gain: v is (numerically) on the segment a → b
+            }
+            let mid = space.interpolate(a, b, 0.5);
+            let mut t = 1.0;
+            let mut found = None;
+            for _ in 0..=halvings {
+                let s = space.interpolate(v, &mid, t);
+                let new = space.distance(a, &s) + space.distance(&s, b);
+                if improves(new, old) && problem.check_motion(a, &s) && problem.check_motion(&s, b)
+                {
+                    found = Some(s);
+                    break;
+                }
+                t *= 0.5;
+            }
+            if let Some(s) = found {
+                path[i] = s;
+                moves += 1;
+                moved = true;
+            }
+        }
+        if !moved {
+            break;
+        }
+    }
+    moves
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{assert_invariants, world, zigzag};
+    use super::*;
+
+    #[test]
+    fn flattens_the_zigzag_and_keeps_invariants() {
+        let p = world();
+        let before = zigzag();
+        let mut path = before.clone();
+        assert!(smooth(&p, &mut path, 5, 6) > 0);
+        assert_eq!(path.len(), before.len());
+        assert!(p.path_cost(&path) < p.path_cost(&before));
+        assert_invariants(&p, &before, &path);
+    }
+
+    #[test]
+    fn presses_a_vertex_toward_the_disc_without_entering_it() {
+        let p = world();
+        let before = vec![[1.0, 5.0], [5.0, 8.0], [9.0, 5.0]];
+        let mut path = before.clone();
+        smooth(&p, &mut path, 20, 10);
+        assert_invariants(&p, &before, &path);
+        // The tangent lines from (1, 5) and (9, 5) meet at height 5 + 4 tan(asin(1/4)).
+        let apex = 5.0 + 4.0 * (0.25f64).asin().tan();
+        assert!(
+            path[1][1] >= apex - 0.01 && path[1][1] < apex + 0.05,
+            "{:?}",
+            path[1]
+        );
+    }
+}

@@ -1,0 +1,121 @@
+//! The subdivide pass.
+
+use super::not_costlier;
+use crate::problem::{Path, Problem};
+use crate::space::StateSpace;
+
+/// Split every segment longer than `max_segment` into equal pieces (along the space's
+/// shortest segment), so that later passes have vertices to move where the path bends.
+///
+/// The path never grows beyond `max_vertices` vertices: when splitting everything at
+/// `max_segment` would need more, the piece length is raised to fit (so the budget is
+/// shared fairly along the path). A segment is split only when its pieces are
+/// motion-valid and their total length does not exceed the segment's (up to rounding).
+/// Returns the number of vertices inserted.
+///
+/// ```
+/// use pathmodes::optimize::passes::subdivide;
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::AlwaysValid;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 1.0], PlannerParams::default())
+///     .unwrap();
+/// let mut path = vec![[1.0, 1.0], [9.0, 1.0]];
+/// assert_eq!(subdivide(&p, &mut path, 1.0, 100), 7);
+/// assert_eq!(path[1], [2.0, 1.0]);
+/// ```
+pub fn subdivide<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    max_segment: f64,
+    max_vertices: usize,
+) -> usize {
+    let budget = max_vertices.saturating_sub(path.len());
+    if path.len() < 2 || budget == 0 || !(max_segment > 0.0) {
+        return 0;
+    }
+    let space = &problem.space;
+    let lengths: Vec<f64> = path
+        .windows(2)
+        .map(|w| space.distance(&w[0], &w[1]))
+        .collect();
+    let total: f64 = lengths.iter().sum();
+    // With pieces of length ≥ total / budget, at most `budget` vertices are inserted.
+    let piece = max_segment.max(total / budget as f64);
+    let mut left = budget;
+    let mut out = Vec::with_capacity(path.len() + budget);
+    out.push(path[0].clone());
+    for (w, &d) in path.windows(2).zip(&lengths) {
+        let (a, b) = (&w[0], &w[1]);
+        let pieces = ((d / piece).ceil() as usize).clamp(1, left + 1);
+        if pieces > 1 {
+            let inner: Vec<S::State> = (1..pieces)
+                .map(|k| space.interpolate(a, b, k as f64 / pieces as f64))
+                .collect();
+            let mut cost = 0.0;
+            let mut valid = true;
+            let mut prev = a;
+            for s in inner.iter().chain(std::iter::once(b)) {
+                cost += space.distance(prev, s);
+                if !problem.check_motion(prev, s) {
+                    valid = false;
+                    break;
+                }
+                prev = s;
+            }
+            if valid && not_costlier(cost, d) {
+                left -= inner.len();
+                out.extend(inner);
+            }
+        }
+        out.push(b.clone());
+    }
+    let inserted = out.len() - path.len();
+    *path = out;
+    inserted
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{assert_invariants, world, zigzag};
+    use super::*;
+
+    #[test]
+    fn splits_long_segments_and_keeps_invariants() {
+        let p = world();
+        let before = vec![[1.0, 5.0], [1.0, 9.0], [9.0, 9.0], [9.0, 5.0]];
+        let mut path = before.clone();
+        let n = subdivide(&p, &mut path, 0.5, 100);
+        assert_eq!(n, 7 + 15 + 7);
+        assert_invariants(&p, &before, &path);
+        assert!(
+            path.windows(2)
+                .all(|w| p.space.distance(&w[0], &w[1]) <= 0.5 + 1e-12)
+        );
+    }
+
+    #[test]
+    fn respects_the_vertex_cap() {
+        let p = world();
+        let before = zigzag();
+        for cap in [before.len(), before.len() + 1, 30, 60] {
+            let mut path = before.clone();
+            subdivide(&p, &mut path, 0.01, cap);
+            assert!(
+                path.len() <= cap.max(before.len()),
+                "{} > {cap}",
+                path.len()
+            );
+            assert_invariants(&p, &before, &path);
+        }
+    }
+
+    #[test]
+    fn short_segments_are_left_alone() {
+        let p = world();
+        let mut path = zigzag();
+        assert_eq!(subdivide(&p, &mut path, 5.0, 100), 0);
+        assert_eq!(path, zigzag());
+    }
+}

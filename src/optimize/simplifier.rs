@@ -1,0 +1,180 @@
+//! [`Simplifier`]: the default single-mode optimizer, composed of the [`passes`].
+
+use super::PathOptimizer;
+use super::passes::{self, collapse, cut_corners, perturb, reduce, shortcut, smooth, subdivide};
+use crate::problem::{Path, Problem};
+use crate::space::{PlannerRng, StateSpace};
+use rand::SeedableRng;
+
+/// A deterministic path simplifier in the spirit of OMPL's `PathSimplifier`, as the
+/// paper's authors used it: one [`iterate`](PathOptimizer::iterate) runs, on the path's
+/// length in the space's metric,
+///
+/// 1. [`collapse`] (loops between close vertices) and [`reduce`] (greedy string pulling);
+/// 2. [`shortcut`] (random, also between points inside segments), then [`reduce`];
+/// 3. [`subdivide`] (segments longer than `max_segment_fraction` × extent, at most
+///    `max_vertices` vertices), [`cut_corners`] (deterministic partial shortcuts around
+///    each bend) and [`smooth`] (vertices toward their neighbours' midpoint), then
+///    [`reduce`];
+/// 4. [`perturb`] (random moves with a radius shrinking from
+///    [`PlannerParams::perturb_fraction`] × extent), then [`reduce`].
+///
+/// Each pass keeps the end points, motion-checks every segment it creates and never
+/// increases the cost. On top of that `iterate` checks the result as a whole and returns
+/// its input unchanged when the result is invalid, moved an end point, or is costlier
+/// than the input by more than 1e-12 relative. Randomness comes only from a
+/// [`PlannerRng`] seeded with the `seed` argument, so the result depends only on the
+/// path, the seed and the problem.
+///
+/// The work per iteration is bounded by the knobs below (numbers of attempts and sweeps,
+/// and the vertex cap), independently of how often it runs.
+///
+/// ```
+/// use pathmodes::prelude::*;
+/// use pathmodes::optimize::Simplifier;
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::{Circle, PlaneObstacles};
+/// let world = PlaneObstacles {
+///     circles: vec![Circle { center: [5.0, 5.0], radius: 1.0 }],
+///     ..Default::default()
+/// };
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let p = Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], PlannerParams::default())
+///     .unwrap();
+/// let mut path = vec![[1.0, 5.0], [2.0, 8.0], [5.0, 9.0], [8.0, 8.0], [9.0, 5.0]];
+/// let simplifier = Simplifier::default();
+/// for seed in 0..30 {
+///     path = simplifier.iterate(&p, &path, seed);
+/// }
+/// let shortest = 2.0 * 15f64.sqrt() + std::f64::consts::PI - 2.0 * 0.25f64.acos();
+/// assert!(p.check_path(&path));
+/// assert!(p.path_cost(&path) < 1.01 * shortest);
+/// ```
+///
+/// [`PlannerParams::perturb_fraction`]: crate::problem::PlannerParams::perturb_fraction
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simplifier {
+    /// Random shortcut attempts per iteration.
+    pub shortcut_attempts: usize,
+    /// Largest arc-length distance between the two ends of a shortcut, as a fraction of
+    /// the path's length (OMPL's `rangeRatio`).
+    pub shortcut_range: f64,
+    /// Shortcut ends closer than this fraction of the path's length to a vertex snap to
+    /// it (OMPL's `snapToVertex`).
+    pub shortcut_snap: f64,
+    /// Random perturbation attempts per iteration.
+    pub perturb_attempts: usize,
+    /// The perturbation radius shrinks, within an iteration, from
+    /// `perturb_fraction` × extent down to this fraction of it.
+    pub perturb_shrink: f64,
+    /// Sweeps of the smoothing pass per iteration.
+    pub smooth_rounds: usize,
+    /// Halvings of the smoothing step: a vertex moves at least `2^-smooth_halvings` of the
+    /// way to its neighbours' midpoint, or not at all.
+    pub smooth_halvings: u32,
+    /// Segments longer than this fraction of the space's maximum extent are subdivided.
+    pub max_segment_fraction: f64,
+    /// Subdivision never grows the path beyond this many vertices.
+    pub max_vertices: usize,
+    /// A corner is cut only when that gains more than this fraction of the space's
+    /// maximum extent (which keeps the number of vertices along curved obstacles
+    /// moderate).
+    pub cut_min_gain: f64,
+    /// Corners are cut at no less than this fraction of the space's maximum extent from
+    /// the vertex.
+    pub cut_min_length: f64,
+    /// Vertices closer than this fraction of the space's maximum extent are candidates
+    /// for collapsing the detour between them.
+    pub collapse_fraction: f64,
+}
+
+impl Default for Simplifier {
+    fn default() -> Self {
+        Self {
+            shortcut_attempts: 20,
+            shortcut_range: 0.5,
+            shortcut_snap: 0.005,
+            perturb_attempts: 40,
+            perturb_shrink: 0.01,
+            smooth_rounds: 3,
+            smooth_halvings: 6,
+            max_segment_fraction: 0.05,
+            max_vertices: 100,
+            cut_min_gain: 1e-5,
+            cut_min_length: 1e-4,
+            collapse_fraction: 0.01,
+        }
+    }
+}
+
+impl Simplifier {
+    /// The simplifier with its default knobs (the same as [`Simplifier::default`]).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// One iteration without the final guard (every pass keeps the invariants itself).
+    fn run_passes<S: StateSpace>(&self, problem: &Problem<S>, path: &mut Path<S>, seed: u64) {
+        let mut rng = PlannerRng::seed_from_u64(seed);
+        let extent = problem.space.maximum_extent();
+        collapse(problem, path, self.collapse_fraction * extent);
+        reduce(problem, path);
+        shortcut(
+            problem,
+            path,
+            &mut rng,
+            self.shortcut_attempts,
+            self.shortcut_range,
+            self.shortcut_snap,
+        );
+        reduce(problem, path);
+        subdivide(
+            problem,
+            path,
+            self.max_segment_fraction * extent,
+            self.max_vertices,
+        );
+        cut_corners(
+            problem,
+            path,
+            self.cut_min_gain * extent,
+            self.cut_min_length * extent,
+            self.max_vertices,
+        );
+        smooth(problem, path, self.smooth_rounds, self.smooth_halvings);
+        reduce(problem, path);
+        let step = problem.params.perturb_fraction * extent;
+        perturb(
+            problem,
+            path,
+            &mut rng,
+            self.perturb_attempts,
+            step,
+            step * self.perturb_shrink,
+        );
+        reduce(problem, path);
+    }
+}
+
+impl<S: StateSpace> PathOptimizer<S> for Simplifier {
+    fn iterate(&self, problem: &Problem<S>, path: &[S::State], seed: u64) -> Path<S> {
+        if path.len() < 3 {
+            return path.to_vec();
+        }
+        let mut out = path.to_vec();
+        self.run_passes(problem, &mut out, seed);
+        let before = problem.path_cost(path);
+        let after = problem.path_cost(&out);
+        let ends_kept = out.first() == path.first() && out.last() == path.last();
+        let not_costlier = after <= before + 1e-12 * before.abs();
+        if ends_kept && not_costlier && problem.check_path(&out) {
+            out
+        } else {
+            path.to_vec()
+        }
+    }
+}
+
+// Keep the passes' shared slack visible from here for readers of the guard above.
+const _: () = assert!(passes::ROUNDING < 1e-12);

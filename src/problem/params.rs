@@ -1,0 +1,117 @@
+//! The estimator's parameters, with the paper's values as defaults.
+
+use crate::error::{Error, Result};
+use crate::modes::Equivalence;
+use serde::{Deserialize, Serialize};
+
+/// Parameters of multi-mode estimation. Defaults are those of the paper (its appendix
+/// table), with the stretch rule off as in the authors' code.
+///
+/// ```
+/// use pathmodes::problem::PlannerParams;
+/// let p = PlannerParams::default();
+/// assert_eq!(p.max_failures, 5000);
+/// assert_eq!(p.epsilon, 0.3);
+/// assert!(p.validate().is_ok());
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerParams {
+    /// Seed of the random number generator.
+    pub seed: u64,
+    /// Visibility radius Δ of the sparse roadmap, as a fraction of the space's maximum
+    /// extent.
+    pub delta_fraction: f64,
+    /// M: the roadmap has converged after this many consecutive samples that added
+    /// nothing.
+    pub max_failures: u64,
+    /// Stretch factor t of the roadmap's quality rule; 0 turns the rule off.
+    pub stretch: f64,
+    /// ε: two paths whose Hausdorff distance is below this are the same mode.
+    pub epsilon: f64,
+    /// ε_E: a cost change at most this large counts as "no change".
+    pub epsilon_e: f64,
+    /// N_E: a mode has converged after this many consecutive iterations without change.
+    pub n_e: u32,
+    /// How paths are compared for equivalence (symmetric Hausdorff by default).
+    pub equivalence: Equivalence,
+    /// Wall-clock limit in seconds (none when absent).
+    pub time_limit: Option<f64>,
+    /// Cap on estimator iterations (none when absent).
+    pub max_iterations: Option<u64>,
+    /// Motion-check resolution, as a fraction of the space's maximum extent.
+    pub resolution: f64,
+    /// Largest perturbation of the optimizer's perturb pass, as a fraction of the space's
+    /// maximum extent.
+    pub perturb_fraction: f64,
+}
+
+impl Default for PlannerParams {
+    fn default() -> Self {
+        Self {
+            seed: 1,
+            delta_fraction: 0.1,
+            max_failures: 5000,
+            stretch: 0.0,
+            epsilon: 0.3,
+            epsilon_e: 0.01,
+            n_e: 10,
+            equivalence: Equivalence::Symmetric,
+            time_limit: Some(30.0),
+            max_iterations: None,
+            resolution: 0.005,
+            perturb_fraction: 0.02,
+        }
+    }
+}
+
+impl PlannerParams {
+    /// Check that every number makes sense.
+    pub fn validate(&self) -> Result<()> {
+        let positive = [
+            ("delta_fraction", self.delta_fraction),
+            ("epsilon", self.epsilon),
+            ("resolution", self.resolution),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::InvalidProblem {
+                    message: format!("planner.{name} must be a positive finite number, got {v}"),
+                });
+            }
+        }
+        let non_negative = [
+            ("stretch", self.stretch),
+            ("epsilon_e", self.epsilon_e),
+            ("perturb_fraction", self.perturb_fraction),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(Error::InvalidProblem {
+                    message: format!("planner.{name} must be a finite number ≥ 0, got {v}"),
+                });
+            }
+        }
+        if self.stretch > 0.0 && self.stretch <= 1.0 {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "planner.stretch must be 0 (off) or greater than 1, got {}",
+                    self.stretch
+                ),
+            });
+        }
+        if let Some(t) = self.time_limit {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(Error::InvalidProblem {
+                    message: format!("planner.time_limit must be a positive number of seconds, got {t}"),
+                });
+            }
+        }
+        if self.max_failures == 0 {
+            return Err(Error::InvalidProblem {
+                message: "planner.max_failures must be at least 1".into(),
+            });
+        }
+        Ok(())
+    }
+}

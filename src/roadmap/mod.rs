@@ -1,0 +1,9 @@
+//! The sparse visibility roadmap (SPARS family) that proposes start→goal paths.
+
+mod rules;
+mod sparse;
+mod union_find;
+
+pub use rules::Rule;
+pub use sparse::{RoadmapStats, SparseRoadmap, StepOutcome};
+pub use union_find::UnionFind;

@@ -1,0 +1,302 @@
+//! [`SparseRoadmap`]: a visibility roadmap grown one sample at a time.
+
+use super::{Rule, UnionFind};
+use crate::problem::{Path, Problem};
+use crate::space::{PlannerRng, StateSpace};
+use petgraph::graph::{NodeIndex, UnGraph};
+use serde::{Deserialize, Serialize};
+use std::collections::HashSet;
+
+/// Size of a roadmap, as reported in results.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RoadmapStats {
+    /// Number of vertices (guards and connectors, start and goal included).
+    pub vertices: usize,
+    /// Number of edges.
+    pub edges: usize,
+}
+
+/// What one sample did to the roadmap.
+#[derive(Clone, Debug)]
+pub struct StepOutcome<State> {
+    /// The rule that added it, or why nothing was added.
+    pub rule: Rule,
+    /// Start→goal paths to hand to the mode database (one per new edge whose source is
+    /// connected to both start and goal, never the same vertex sequence twice).
+    pub proposals: Vec<Vec<State>>,
+}
+
+/// A sparse visibility roadmap with coverage, connectivity, interface and (optional)
+/// quality rules. Visibility radius Δ and the failure count M come from the problem's
+/// parameters.
+///
+/// ```
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::roadmap::SparseRoadmap;
+/// use pathmodes::space::{Plane, PlannerRng};
+/// use pathmodes::validity::AlwaysValid;
+/// use rand::SeedableRng;
+/// let plane = Plane::new([[0.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let params = PlannerParams { max_failures: 100, ..Default::default() };
+/// let p = Problem::new("free", plane, AlwaysValid, [0.1, 0.1], [0.9, 0.9], params).unwrap();
+/// let mut roadmap = SparseRoadmap::new(&p);
+/// let mut rng = PlannerRng::seed_from_u64(1);
+/// let mut proposals = 0;
+/// while !roadmap.converged() {
+///     proposals += roadmap.step(&p, &mut rng).proposals.len();
+/// }
+/// assert!(proposals > 0);
+/// assert!(roadmap.stats().vertices > 2);
+/// ```
+pub struct SparseRoadmap<S: StateSpace> {
+    graph: UnGraph<S::State, f64>,
+    components: UnionFind,
+    start: NodeIndex,
+    goal: NodeIndex,
+    failures: u64,
+    max_failures: u64,
+    delta: f64,
+    stretch: f64,
+    proposed: HashSet<Vec<u32>>,
+    pending: Vec<Vec<S::State>>,
+}
+
+impl<S: StateSpace> SparseRoadmap<S> {
+    /// A roadmap holding only the problem's start and goal.
+    pub fn new(problem: &Problem<S>) -> Self {
+        let mut graph = UnGraph::default();
+        let mut components = UnionFind::default();
+        let start = graph.add_node(problem.start.clone());
+        components.push();
+        let goal = graph.add_node(problem.goal.clone());
+        components.push();
+        let mut roadmap = Self {
+            graph,
+            components,
+            start,
+            goal,
+            failures: 0,
+            max_failures: problem.params.max_failures,
+            delta: problem.delta(),
+            stretch: problem.params.stretch,
+            proposed: HashSet::new(),
+            pending: Vec::new(),
+        };
+        if problem.space.distance(&problem.start, &problem.goal) < roadmap.delta
+            && problem.check_motion(&problem.start, &problem.goal)
+        {
+            roadmap.add_edge(problem, start, goal);
+            let mut pending = Vec::new();
+            roadmap.propose(problem, start, &mut pending);
+            roadmap.pending = pending;
+        }
+        roadmap
+    }
+
+    /// Consecutive samples that added nothing.
+    pub fn failures(&self) -> u64 {
+        self.failures
+    }
+
+    /// Whether M consecutive samples have failed.
+    pub fn converged(&self) -> bool {
+        self.failures >= self.max_failures
+    }
+
+    /// Vertex and edge counts.
+    pub fn stats(&self) -> RoadmapStats {
+        RoadmapStats {
+            vertices: self.graph.node_count(),
+            edges: self.graph.edge_count(),
+        }
+    }
+
+    /// The underlying graph (states on vertices, lengths on edges).
+    pub fn graph(&self) -> &UnGraph<S::State, f64> {
+        &self.graph
+    }
+
+    /// Whether start and goal are connected.
+    pub fn solved(&mut self) -> bool {
+        self.components
+            .same(self.start.index(), self.goal.index())
+    }
+
+    /// Draw one sample and apply the rules; returns what happened and the new proposals.
+    pub fn step(&mut self, problem: &Problem<S>, rng: &mut PlannerRng) -> StepOutcome<S::State> {
+        let q = problem.space.sample_uniform(rng);
+        self.insert(problem, q)
+    }
+
+    /// Apply the rules to a given sample `q` (for tests and for seeding from known states).
+    pub fn insert(&mut self, problem: &Problem<S>, q: S::State) -> StepOutcome<S::State> {
+        let mut proposals = std::mem::take(&mut self.pending);
+        if !problem.is_valid(&q) {
+            return StepOutcome {
+                rule: Rule::Invalid,
+                proposals,
+            };
+        }
+        let visible = self.visible_guards(problem, &q);
+        let rule = self.apply_rules(problem, q, &visible, &mut proposals);
+        if rule == Rule::Failure {
+            self.failures += 1;
+        } else {
+            self.failures = 0;
+        }
+        StepOutcome { rule, proposals }
+    }
+
+    fn apply_rules(
+        &mut self,
+        problem: &Problem<S>,
+        q: S::State,
+        visible: &[(NodeIndex, f64)],
+        proposals: &mut Vec<Vec<S::State>>,
+    ) -> Rule {
+        if visible.is_empty() {
+            self.add_vertex(q);
+            return Rule::Coverage;
+        }
+        // Connectivity: one edge to the nearest visible guard of each component.
+        let mut roots: Vec<usize> = Vec::new();
+        let mut per_component: Vec<NodeIndex> = Vec::new();
+        for &(v, _) in visible {
+            let root = self.components.find(v.index());
+            if !roots.contains(&root) {
+                roots.push(root);
+                per_component.push(v);
+            }
+        }
+        if per_component.len() > 1 {
+            let n = self.add_vertex(q);
+            for v in per_component {
+                self.add_edge(problem, n, v);
+                self.propose(problem, n, proposals);
+            }
+            return Rule::Connectivity;
+        }
+        // Interface: the two nearest visible guards must share an edge.
+        if visible.len() >= 2 {
+            let (v1, v2) = (visible[0].0, visible[1].0);
+            if self.graph.find_edge(v1, v2).is_none() {
+                if problem.check_motion(&self.graph[v1].clone(), &self.graph[v2].clone()) {
+                    self.add_edge(problem, v1, v2);
+                    self.propose(problem, v1, proposals);
+                } else {
+                    let n = self.add_vertex(q);
+                    self.add_edge(problem, n, v1);
+                    self.add_edge(problem, n, v2);
+                    self.propose(problem, n, proposals);
+                }
+                return Rule::Interface;
+            }
+        }
+        if self.stretch > 0.0 && self.apply_quality(problem, q, visible, proposals) {
+            return Rule::Quality;
+        }
+        Rule::Failure
+    }
+
+    /// Quality (stretch) rule: if the roadmap detour between the nearest visible guard
+    /// `v` and another visible guard `w` is longer than `t · (d(v, q) + d(q, w))`, add a
+    /// shortcut: the edge `v–w` when it is free, else `q` with edges to both.
+    fn apply_quality(
+        &mut self,
+        problem: &Problem<S>,
+        q: S::State,
+        visible: &[(NodeIndex, f64)],
+        proposals: &mut Vec<Vec<S::State>>,
+    ) -> bool {
+        let (v, dv) = visible[0];
+        for &(w, dw) in &visible[1..] {
+            let through_q = dv + dw;
+            let roadmap = self.graph_distance(problem, v, w);
+            if roadmap > self.stretch * through_q {
+                if problem.check_motion(&self.graph[v].clone(), &self.graph[w].clone()) {
+                    self.add_edge(problem, v, w);
+                    self.propose(problem, v, proposals);
+                } else {
+                    let n = self.add_vertex(q);
+                    self.add_edge(problem, n, v);
+                    self.add_edge(problem, n, w);
+                    self.propose(problem, n, proposals);
+                }
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Guards within Δ of `q` with a free segment to it, nearest first.
+    fn visible_guards(&self, problem: &Problem<S>, q: &S::State) -> Vec<(NodeIndex, f64)> {
+        let mut near: Vec<(NodeIndex, f64)> = self
+            .graph
+            .node_indices()
+            .filter_map(|v| {
+                let d = problem.space.distance(q, &self.graph[v]);
+                (d < self.delta).then_some((v, d))
+            })
+            .collect();
+        near.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+        near.retain(|(v, _)| problem.check_motion(q, &self.graph[*v]));
+        near
+    }
+
+    fn add_vertex(&mut self, q: S::State) -> NodeIndex {
+        self.components.push();
+        self.graph.add_node(q)
+    }
+
+    fn add_edge(&mut self, problem: &Problem<S>, a: NodeIndex, b: NodeIndex) {
+        let d = problem.space.distance(&self.graph[a], &self.graph[b]);
+        self.graph.add_edge(a, b, d);
+        self.components.union(a.index(), b.index());
+    }
+
+    fn graph_distance(&self, problem: &Problem<S>, a: NodeIndex, b: NodeIndex) -> f64 {
+        let target = &self.graph[b];
+        petgraph::algo::astar(
+            &self.graph,
+            a,
+            |n| n == b,
+            |e| *e.weight(),
+            |n| problem.space.distance(&self.graph[n], target),
+        )
+        .map_or(f64::INFINITY, |(cost, _)| cost)
+    }
+
+    fn shortest(&self, problem: &Problem<S>, a: NodeIndex, b: NodeIndex) -> Option<Vec<NodeIndex>> {
+        let target = &self.graph[b];
+        petgraph::algo::astar(
+            &self.graph,
+            a,
+            |n| n == b,
+            |e| *e.weight(),
+            |n| problem.space.distance(&self.graph[n], target),
+        )
+        .map(|(_, nodes)| nodes)
+    }
+
+    /// Propose start → `via` → goal when `via` is connected to both.
+    fn propose(&mut self, problem: &Problem<S>, via: NodeIndex, proposals: &mut Vec<Path<S>>) {
+        let (s, g, v) = (self.start.index(), self.goal.index(), via.index());
+        if !(self.components.same(s, g) && self.components.same(s, v)) {
+            return;
+        }
+        let (Some(first), Some(second)) = (
+            self.shortest(problem, self.start, via),
+            self.shortest(problem, via, self.goal),
+        ) else {
+            return;
+        };
+        let nodes: Vec<NodeIndex> = first
+            .into_iter()
+            .chain(second.into_iter().skip(1))
+            .collect();
+        let key: Vec<u32> = nodes.iter().map(|n| n.index() as u32).collect();
+        if self.proposed.insert(key) {
+            proposals.push(nodes.iter().map(|&n| self.graph[n].clone()).collect());
+        }
+    }
+}

@@ -1,0 +1,69 @@
+//! The [`StateSpace`] trait: what the roadmap, the optimizer and the mode database need
+//! to know about a space.
+
+use crate::error::Result;
+use rand::rngs::ChaCha8Rng;
+
+/// The random number generator used everywhere in the planner (seeded, reproducible).
+pub type PlannerRng = ChaCha8Rng;
+
+/// A space of states with a metric, a sampler and a 3-D picture of each state.
+///
+/// Implementations must be *gluing-aware*: `distance` is the length of the shortest
+/// segment between two states (across seams and identifications), and `interpolate`
+/// walks along that same segment, so that
+/// `distance(a, interpolate(a, b, t)) == t * distance(a, b)`.
+///
+/// ```
+/// use pathmodes::prelude::*;
+/// use pathmodes::space::Plane;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 5.0]]).unwrap();
+/// let a = [0.0, 0.0];
+/// let b = [3.0, 4.0];
+/// assert_eq!(plane.distance(&a, &b), 5.0);
+/// assert_eq!(plane.interpolate(&a, &b, 0.5), [1.5, 2.0]);
+/// ```
+pub trait StateSpace: Send + Sync {
+    /// One state of the space.
+    type State: Clone + std::fmt::Debug + PartialEq + Send + Sync;
+
+    /// The space's kind, as written in problem files (`"plane"`, `"torus"`, ...).
+    fn kind(&self) -> &'static str;
+
+    /// Number of coordinates of a state.
+    fn dimension(&self) -> usize;
+
+    /// Length of the shortest segment from `a` to `b`, seams included.
+    fn distance(&self, a: &Self::State, b: &Self::State) -> f64;
+
+    /// The state a fraction `t` in `[0, 1]` along the shortest segment from `a` to `b`.
+    fn interpolate(&self, a: &Self::State, b: &Self::State, t: f64) -> Self::State;
+
+    /// A state drawn uniformly with respect to the space's measure (area on surfaces).
+    fn sample_uniform(&self, rng: &mut PlannerRng) -> Self::State;
+
+    /// A state at distance at most `distance` from `near`, drawn at random.
+    fn sample_near(&self, near: &Self::State, distance: f64, rng: &mut PlannerRng)
+    -> Self::State;
+
+    /// The largest distance between two states of the space (its diameter).
+    fn maximum_extent(&self) -> f64;
+
+    /// The space's measure (area of a surface, volume of a box).
+    fn measure(&self) -> f64;
+
+    /// Bring a state into the space's canonical coordinate range (wrap angles, clamp).
+    fn enforce_bounds(&self, state: &mut Self::State);
+
+    /// Whether a state lies within the space's canonical coordinate range.
+    fn satisfies_bounds(&self, state: &Self::State) -> bool;
+
+    /// The state's point in 3-D, for display and for 3-D obstacles on surfaces.
+    fn embed(&self, state: &Self::State) -> [f64; 3];
+
+    /// The state's coordinates, as written in problem and result files.
+    fn coordinates(&self, state: &Self::State) -> Vec<f64>;
+
+    /// A state from its coordinates; fails on a wrong count or non-finite numbers.
+    fn state_from_coordinates(&self, coordinates: &[f64]) -> Result<Self::State>;
+}
