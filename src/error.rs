@@ -76,6 +76,22 @@ pub enum Error {
         /// The serializer's message.
         message: String,
     },
+    /// A shape or pose of a robot body or an obstacle cannot be built.
+    #[error("shape {what}: {message}")]
+    Shape {
+        /// Which shape (its name, or e.g. "obstacle 3").
+        what: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A mesh file cannot be used (does not parse, is empty, has no convex hull).
+    #[error("{path}: {message}")]
+    Mesh {
+        /// The mesh file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
 }
 
 /// `Result` with the crate's [`Error`].

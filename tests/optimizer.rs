@@ -1,11 +1,13 @@
 //! The single-mode optimizer: its passes and the `Simplifier` on plane worlds with circle
 //! and polygon obstacles.
 
-use pathmodes::optimize::passes::{collapse, perturb, reduce, shortcut, smooth, subdivide};
+use pathmodes::optimize::passes::{
+    collapse, cut_corners, perturb, reduce, shortcut, smooth, subdivide,
+};
 use pathmodes::optimize::{PathOptimizer, Simplifier};
 use pathmodes::problem::{Path, PlannerParams, Problem};
-use pathmodes::space::{Plane, PlannerRng, StateSpace};
-use pathmodes::validity::{AlwaysValid, Circle, PlaneObstacles, Polygon};
+use pathmodes::space::{Plane, PlannerRng, Sphere, SpherePoint, StateSpace, Torus};
+use pathmodes::validity::{AlwaysValid, Ball, Circle, PlaneObstacles, Polygon, SurfaceObstacles};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::PI;
@@ -67,6 +69,36 @@ fn mixed_world(robot_radius: f64) -> Problem<Plane> {
     .unwrap()
 }
 
+/// Out of a U-shaped polygon opening to the left, around its top arm, with a robot of
+/// radius 0.1 (rounded corners that paths must hug).
+fn u_world() -> Problem<Plane> {
+    let u = Polygon::new(vec![
+        [3.0, 2.0],
+        [7.0, 2.0],
+        [7.0, 8.0],
+        [3.0, 8.0],
+        [3.0, 7.0],
+        [6.0, 7.0],
+        [6.0, 3.0],
+        [3.0, 3.0],
+    ])
+    .unwrap();
+    let world = PlaneObstacles {
+        polygons: vec![u],
+        robot_radius: 0.1,
+        ..Default::default()
+    };
+    Problem::new(
+        "u",
+        plane(),
+        world,
+        [4.5, 5.0],
+        [9.0, 5.0],
+        PlannerParams::default(),
+    )
+    .unwrap()
+}
+
 /// A jagged valid path along `waypoints`: `per_leg` noisy steps per leg, each point
 /// within `noise` of the straight leg (redrawn until its segment is valid).
 fn jagged(
@@ -120,6 +152,14 @@ fn mixed_case(robot_radius: f64, seed: u64) -> (Problem<Plane>, Path<Plane>) {
     (p, path)
 }
 
+/// The U world and a ~50-vertex random walk out of the U and over its top arm.
+fn u_case(seed: u64) -> (Problem<Plane>, Path<Plane>) {
+    let p = u_world();
+    let waypoints = [[4.5, 5.0], [2.0, 5.0], [2.0, 9.0], [8.0, 9.0], [9.0, 5.0]];
+    let path = jagged(&p, &waypoints, 12, 0.3, seed);
+    (p, path)
+}
+
 fn cases() -> Vec<(&'static str, Problem<Plane>, Path<Plane>)> {
     let mut v = Vec::new();
     for seed in 0..3 {
@@ -129,6 +169,8 @@ fn cases() -> Vec<(&'static str, Problem<Plane>, Path<Plane>)> {
         v.push(("mixed", p, path));
         let (p, path) = mixed_case(0.15, seed);
         v.push(("mixed, disc robot", p, path));
+        let (p, path) = u_case(seed);
+        v.push(("U, disc robot", p, path));
     }
     v
 }
@@ -168,11 +210,14 @@ fn every_pass_keeps_the_path_valid_its_ends_and_never_costs_more() {
             step("subdivide", &mut |q| {
                 subdivide(&p, q, 0.05 * extent, 100);
             });
+            step("cut_corners", &mut |q| {
+                cut_corners(&p, q, 1e-5 * extent, 1e-4 * extent, 100, f64::INFINITY);
+            });
             step("smooth", &mut |q| {
-                smooth(&p, q, 2, 6);
+                smooth(&p, q, 2, 6, f64::INFINITY);
             });
             step("perturb", &mut |q| {
-                perturb(&p, q, &mut PlannerRng::seed_from_u64(round), 30, 0.3, 0.003);
+                perturb(&p, q, &mut PlannerRng::seed_from_u64(round), 30, 0.3, 0.003, f64::INFINITY);
             });
             step("shortcut", &mut |q| {
                 shortcut(
@@ -181,14 +226,14 @@ fn every_pass_keeps_the_path_valid_its_ends_and_never_costs_more() {
                     &mut PlannerRng::seed_from_u64(!round),
                     10,
                     0.5,
-                    0.005,
+                    0.005, f64::INFINITY,
                 );
             });
             step("collapse", &mut |q| {
-                collapse(&p, q, 0.02 * extent);
+                collapse(&p, q, 0.02 * extent, f64::INFINITY);
             });
             step("reduce", &mut |q| {
-                reduce(&p, q);
+                reduce(&p, q, f64::INFINITY);
             });
             assert!(path.len() <= 100, "{name}: {} vertices", path.len());
         }
@@ -314,6 +359,9 @@ fn around_a_disc_converges_to_the_tangent_arc_tangent_length() {
              shortest {shortest:.5}, {} vertices",
             path.len()
         );
+        // Not shorter than possible (no cutting through the disc beyond the motion
+        // checker's resolution), and within 1% of it.
+        assert!(stalled > 0.999 * shortest, "{stalled} vs {shortest}");
         assert!(
             (stalled - shortest).abs() < 0.01 * shortest,
             "{stalled} vs {shortest}"
@@ -330,34 +378,124 @@ fn around_a_disc_converges_to_the_tangent_arc_tangent_length() {
 #[test]
 fn timing_per_iteration() {
     // Printed only (run with --release -- --nocapture); no assertion on time.
-    let simplifier = Simplifier::default();
-    let mut first = std::time::Duration::ZERO;
-    let mut steady = std::time::Duration::ZERO;
-    let mut vertices = 0;
-    let (mut n_first, mut n_steady) = (0u32, 0u32);
-    for (_, p, start) in cases() {
-        vertices += start.len();
-        for seed in 0..10 {
-            let t = std::time::Instant::now();
-            let out = simplifier.iterate(&p, &start, seed);
-            first += t.elapsed();
-            n_first += 1;
-            std::hint::black_box(out);
+    use std::time::{Duration, Instant};
+    let time = |simplifier: &Simplifier| {
+        let (mut first, mut later) = (Duration::ZERO, Duration::ZERO);
+        let (mut n_first, mut n_later, mut vertices, mut kept) = (0u32, 0u32, 0, 0);
+        for (_, p, start) in cases() {
+            vertices += start.len();
+            for seed in 0..10 {
+                let t = Instant::now();
+                std::hint::black_box(simplifier.iterate(&p, &start, seed));
+                first += t.elapsed();
+                n_first += 1;
+            }
+            let mut path = start.clone();
+            for it in 0..100 {
+                let t = Instant::now();
+                path = simplifier.iterate(&p, &path, it);
+                later += t.elapsed();
+                n_later += 1;
+            }
+            kept += path.len();
         }
-        let mut path = start.clone();
-        for it in 0..100 {
-            let t = std::time::Instant::now();
-            path = simplifier.iterate(&p, &path, it);
-            steady += t.elapsed();
-            n_steady += 1;
-        }
-    }
-    println!(
-        "first iteration on a {}-vertex jagged path: {:?}; later iterations: {:?}",
-        vertices / cases().len(),
-        first / n_first,
-        steady / n_steady
+        let n = cases().len();
+        println!(
+            "max_segment_fraction {}: first iteration on a {}-vertex jagged path {:?}; \
+             next 100 iterations {:?} each, ending with {} vertices",
+            simplifier.max_segment_fraction,
+            vertices / n,
+            first / n_first,
+            later / n_later,
+            kept / n
+        );
+    };
+    time(&Simplifier::default());
+    // Finer subdivision, so that converged paths keep about 50 vertices.
+    time(&Simplifier {
+        max_segment_fraction: 0.015,
+        ..Simplifier::default()
+    });
+}
+
+/// On a curved surface with a ball obstacle away from the geodesic between start and
+/// goal: a jagged path around the geodesic keeps every invariant and tightens to
+/// (nearly) the geodesic's length.
+fn surface_case<S: StateSpace + Clone + 'static>(
+    space: S,
+    start: S::State,
+    goal: S::State,
+    ball: S::State,
+) {
+    let center = space.embed(&ball);
+    let world = SurfaceObstacles {
+        space: space.clone(),
+        balls: vec![Ball {
+            center,
+            radius: 0.3,
+        }],
+        robot_radius: 0.0,
+    };
+    let p = Problem::new(
+        "surface",
+        space,
+        world,
+        start.clone(),
+        goal.clone(),
+        PlannerParams::default(),
+    )
+    .unwrap();
+    assert!(
+        p.check_motion(&start, &goal),
+        "the geodesic itself must be free"
     );
+    let mut rng = PlannerRng::seed_from_u64(9);
+    let mut path = vec![start.clone()];
+    for k in 1..40 {
+        let on = p.space.interpolate(&start, &goal, k as f64 / 40.0);
+        let last = path.last().unwrap().clone();
+        let noisy = (0..100)
+            .map(|_| {
+                p.space
+                    .sample_near(&on, 0.1 * p.space.maximum_extent(), &mut rng)
+            })
+            .find(|s| p.check_motion(&last, s))
+            .unwrap_or(on);
+        path.push(noisy);
+    }
+    path.push(goal.clone());
+    assert!(p.check_path(&path));
+    let simplifier = Simplifier::default();
+    for it in 0..60 {
+        let next = simplifier.iterate(&p, &path, it);
+        assert!(
+            p.check_path(&next),
+            "{}: iteration {it} invalid",
+            p.space.kind()
+        );
+        assert_eq!(next.first(), path.first());
+        assert_eq!(next.last(), path.last());
+        assert!(p.path_cost(&next) <= p.path_cost(&path) * (1.0 + 1e-12));
+        path = next;
+    }
+    let geodesic = p.space.distance(&start, &goal);
+    let cost = p.path_cost(&path);
+    assert!(
+        cost < 1.01 * geodesic,
+        "{}: {cost} vs geodesic {geodesic}",
+        p.space.kind()
+    );
+}
+
+#[test]
+fn works_on_curved_surfaces() {
+    surface_case(
+        Sphere::paper(),
+        SpherePoint::from_angles(0.5, 1.2),
+        SpherePoint::from_angles(2.5, 1.9),
+        SpherePoint::from_angles(4.5, 0.6),
+    );
+    surface_case(Torus::paper(), [0.5, 1.0], [5.5, 2.5], [3.0, 4.5]);
 }
 
 /// A valid polyline from arbitrary points: points whose segment from the last kept one

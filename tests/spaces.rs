@@ -174,14 +174,20 @@ const CHI2_999_DOF63: f64 = 103.442;
 /// The area of each cell of the `CELLS × CELLS` grid over `domain`, measured by
 /// triangulating the embedded surface (two triangles per sub-grid quad), independently of
 /// any area-element formula.
-fn triangulated_cell_areas<S: StateSpace<State = [f64; 2]>>(
+fn triangulated_cell_areas<S: StateSpace>(
     space: &S,
     domain: [[f64; 2]; 2],
 ) -> Vec<f64> {
     let [[u0, u1], [v0, v1]] = domain;
     let n = CELLS * SUB;
     let (hu, hv) = ((u1 - u0) / n as f64, (v1 - v0) / n as f64);
-    let node = |i: usize, j: usize| space.embed(&[u0 + i as f64 * hu, v0 + j as f64 * hv]);
+    let node = |i: usize, j: usize| {
+        let coordinates = [u0 + i as f64 * hu, v0 + j as f64 * hv];
+        let state = space
+            .state_from_coordinates(&coordinates)
+            .expect("grid nodes are finite");
+        space.embed(&state)
+    };
     let triangle = |a: [f64; 3], b: [f64; 3], c: [f64; 3]| {
         let (e, f) = (
             [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
@@ -231,7 +237,7 @@ fn chi_square(samples: &[[f64; 2]], domain: [[f64; 2]; 2], areas: &[f64]) -> f64
 
 /// Draw [`SAMPLES`] uniform samples and return the chi-square statistic; also check that
 /// `measure` agrees with the triangulated total area.
-fn uniformity<S: StateSpace<State = [f64; 2]> + Parametrization>(space: &S, seed: u64) -> f64 {
+fn uniformity<S: StateSpace + Parametrization>(space: &S, seed: u64) -> f64 {
     let domain = space.domain();
     let areas = triangulated_cell_areas(space, domain);
     let total: f64 = areas.iter().sum();
@@ -244,7 +250,10 @@ fn uniformity<S: StateSpace<State = [f64; 2]> + Parametrization>(space: &S, seed
     );
     let mut rng = PlannerRng::seed_from_u64(seed);
     let samples: Vec<[f64; 2]> = (0..SAMPLES)
-        .map(|_| space.sample_uniform(&mut rng))
+        .map(|_| {
+            let c = space.coordinates(&space.sample_uniform(&mut rng));
+            [c[0], c[1]]
+        })
         .collect();
     let chi2 = chi_square(&samples, domain, &areas);
     eprintln!(

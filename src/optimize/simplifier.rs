@@ -1,7 +1,7 @@
 //! [`Simplifier`]: the default single-mode optimizer, composed of the [`passes`].
 
 use super::PathOptimizer;
-use super::passes::{self, collapse, cut_corners, perturb, reduce, shortcut, smooth, subdivide};
+use super::passes::{collapse, cut_corners, perturb, reduce, shortcut, smooth, subdivide};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::SeedableRng;
@@ -10,24 +10,29 @@ use rand::SeedableRng;
 /// paper's authors used it: one [`iterate`](PathOptimizer::iterate) runs, on the path's
 /// length in the space's metric,
 ///
-/// 1. [`collapse`] (loops between close vertices) and [`reduce`] (greedy string pulling);
-/// 2. [`shortcut`] (random, also between points inside segments), then [`reduce`];
-/// 3. [`subdivide`] (segments longer than `max_segment_fraction` × extent, at most
-///    `max_vertices` vertices), [`cut_corners`] (deterministic partial shortcuts around
-///    each bend) and [`smooth`] (vertices toward their neighbours' midpoint), then
-///    [`reduce`];
-/// 4. [`perturb`] (random moves with a radius shrinking from
-///    [`PlannerParams::perturb_fraction`] × extent), then [`reduce`].
+/// 1. [`collapse`] (loops between close vertices) and [`reduce`] (string pulling);
+/// 2. [`subdivide`] (segments longer than `max_segment_fraction` × extent, at most
+///    `max_vertices` vertices), which gives the next passes vertices to move and keeps the
+///    segments they re-check short;
+/// 3. [`shortcut`] (random, also between points inside segments), [`cut_corners`]
+///    (deterministic partial shortcuts around each bend), [`smooth`] (vertices toward
+///    their neighbours' midpoint) and [`perturb`] (random moves with a radius shrinking
+///    from [`PlannerParams::perturb_fraction`] × extent to `perturb_shrink` of that);
+/// 4. [`reduce`] again.
 ///
-/// Each pass keeps the end points, motion-checks every segment it creates and never
-/// increases the cost. On top of that `iterate` checks the result as a whole and returns
+/// Each pass (public in [`passes`](super::passes), for other compositions) keeps the end
+/// points, motion-checks every segment it creates and never increases the cost. On top
+/// of that `iterate` checks the result as a whole and returns
 /// its input unchanged when the result is invalid, moved an end point, or is costlier
 /// than the input by more than 1e-12 relative. Randomness comes only from a
 /// [`PlannerRng`] seeded with the `seed` argument, so the result depends only on the
 /// path, the seed and the problem.
 ///
 /// The work per iteration is bounded by the knobs below (numbers of attempts and sweeps,
-/// and the vertex cap), independently of how often it runs.
+/// and the vertex cap). Vertices that subdivision put on straight stretches stay there
+/// (dropping them would only make the next iteration add them again), so a converged
+/// path has about `length / (max_segment_fraction × extent)` vertices plus those where it
+/// bends.
 ///
 /// ```
 /// use pathmodes::prelude::*;
@@ -84,6 +89,12 @@ pub struct Simplifier {
     /// Corners are cut at no less than this fraction of the space's maximum extent from
     /// the vertex.
     pub cut_min_length: f64,
+    /// Largest change one edit may make to the path (symmetric Hausdorff distance between
+    /// the old and the new piece), as a fraction of the problem's ε. This keeps the
+    /// optimizer local: a long shortcut that would carry the path to the other side of an
+    /// obstacle (another mode) is refused, so every proposal converges within its own
+    /// basin. 0 (or infinity) allows any edit, as OMPL's simplifier does.
+    pub max_deviation: f64,
     /// Vertices closer than this fraction of the space's maximum extent are candidates
     /// for collapsing the detour between them.
     pub collapse_fraction: f64,
@@ -96,14 +107,15 @@ impl Default for Simplifier {
             shortcut_range: 0.5,
             shortcut_snap: 0.005,
             perturb_attempts: 40,
-            perturb_shrink: 0.01,
-            smooth_rounds: 3,
-            smooth_halvings: 6,
+            perturb_shrink: 0.1,
+            smooth_rounds: 2,
+            smooth_halvings: 4,
             max_segment_fraction: 0.05,
             max_vertices: 100,
             cut_min_gain: 1e-5,
             cut_min_length: 1e-4,
             collapse_fraction: 0.01,
+            max_deviation: 0.5,
         }
     }
 }
@@ -118,8 +130,15 @@ impl Simplifier {
     fn run_passes<S: StateSpace>(&self, problem: &Problem<S>, path: &mut Path<S>, seed: u64) {
         let mut rng = PlannerRng::seed_from_u64(seed);
         let extent = problem.space.maximum_extent();
-        collapse(problem, path, self.collapse_fraction * extent);
-        reduce(problem, path);
+        let dev = self.max_deviation * problem.params.epsilon;
+        collapse(problem, path, self.collapse_fraction * extent, dev);
+        reduce(problem, path, dev);
+        subdivide(
+            problem,
+            path,
+            self.max_segment_fraction * extent,
+            self.max_vertices,
+        );
         shortcut(
             problem,
             path,
@@ -127,13 +146,7 @@ impl Simplifier {
             self.shortcut_attempts,
             self.shortcut_range,
             self.shortcut_snap,
-        );
-        reduce(problem, path);
-        subdivide(
-            problem,
-            path,
-            self.max_segment_fraction * extent,
-            self.max_vertices,
+            dev,
         );
         cut_corners(
             problem,
@@ -141,9 +154,9 @@ impl Simplifier {
             self.cut_min_gain * extent,
             self.cut_min_length * extent,
             self.max_vertices,
+            dev,
         );
-        smooth(problem, path, self.smooth_rounds, self.smooth_halvings);
-        reduce(problem, path);
+        smooth(problem, path, self.smooth_rounds, self.smooth_halvings, dev);
         let step = problem.params.perturb_fraction * extent;
         perturb(
             problem,
@@ -152,8 +165,9 @@ impl Simplifier {
             self.perturb_attempts,
             step,
             step * self.perturb_shrink,
+            dev,
         );
-        reduce(problem, path);
+        reduce(problem, path, dev);
     }
 }
 
@@ -175,6 +189,3 @@ impl<S: StateSpace> PathOptimizer<S> for Simplifier {
         }
     }
 }
-
-// Keep the passes' shared slack visible from here for readers of the guard above.
-const _: () = assert!(passes::ROUNDING < 1e-12);

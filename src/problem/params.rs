@@ -59,7 +59,7 @@ impl Default for PlannerParams {
             equivalence: Equivalence::Symmetric,
             time_limit: Some(30.0),
             max_iterations: None,
-            resolution: 0.005,
+            resolution: 0.01,
             perturb_fraction: 0.02,
         }
     }

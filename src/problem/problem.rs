@@ -3,7 +3,7 @@
 use super::PlannerParams;
 use crate::error::{Error, Result};
 use crate::space::StateSpace;
-use crate::validity::{MotionValidator, StateValidity};
+use crate::validity::{MotionValidator, MotionValidity, StateValidity};
 use std::sync::Arc;
 
 /// A path: a sequence of states, consecutive ones joined by the space's shortest segment.
@@ -32,8 +32,9 @@ pub struct Problem<S: StateSpace> {
     pub space: S,
     /// The state validity checker.
     pub validity: Arc<dyn StateValidity<S::State>>,
-    /// The motion validator (resolution already absolute).
-    pub motion: MotionValidator,
+    /// The motion validator (resolution already absolute): discrete by default, see
+    /// [`Problem::with_motion`].
+    pub motion: Arc<dyn MotionValidity<S>>,
     /// Start state.
     pub start: S::State,
     /// Goal state.
@@ -59,7 +60,7 @@ impl<S: StateSpace> Problem<S> {
             name: name.into(),
             space,
             validity: Arc::new(validity),
-            motion,
+            motion: Arc::new(motion),
             start,
             goal,
             params,
@@ -95,6 +96,13 @@ impl<S: StateSpace> Problem<S> {
             });
         }
         Ok(())
+    }
+
+    /// The same problem with another motion validator (e.g. a continuous one), which
+    /// must check at least what the state validity checks at the segment's end.
+    pub fn with_motion(mut self, motion: impl MotionValidity<S> + 'static) -> Self {
+        self.motion = Arc::new(motion);
+        self
     }
 
     /// Whether one state is free.

@@ -239,8 +239,24 @@ impl<S: StateSpace> SparseRoadmap<S> {
             })
             .collect();
         near.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
-        near.retain(|(v, _)| problem.check_motion(q, &self.graph[*v]));
-        near
+        // The rules only need the two nearest visible guards and one visible guard per
+        // component: once two are known, skip the motion check for guards whose
+        // component is already represented (it dominates the cost of a sample).
+        let mut visible: Vec<(NodeIndex, f64)> = Vec::with_capacity(near.len());
+        let mut roots: Vec<usize> = Vec::new();
+        for (v, d) in near {
+            let root = self.components.find_immutable(v.index());
+            if self.stretch <= 0.0 && visible.len() >= 2 && roots.contains(&root) {
+                continue;
+            }
+            if problem.check_motion(q, &self.graph[v]) {
+                visible.push((v, d));
+                if !roots.contains(&root) {
+                    roots.push(root);
+                }
+            }
+        }
+        visible
     }
 
     fn add_vertex(&mut self, q: S::State) -> NodeIndex {

@@ -44,6 +44,14 @@ impl UnionFind {
         x
     }
 
+    /// The representative of `x`'s set, without compressing paths (for shared borrows).
+    pub fn find_immutable(&self, mut x: usize) -> usize {
+        while self.parent[x] != x {
+            x = self.parent[x];
+        }
+        x
+    }
+
     /// Merge the sets of `a` and `b`; returns whether they were different.
     pub fn union(&mut self, a: usize, b: usize) -> bool {
         let (mut ra, mut rb) = (self.find(a), self.find(b));

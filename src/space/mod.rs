@@ -1,9 +1,13 @@
 //! State spaces: the [`StateSpace`] trait and its implementations.
 
+mod se2;
+mod se3;
 mod state_space;
 pub mod surface;
 
 pub mod sanity;
 
+pub use se2::{Se2, Se2State};
+pub use se3::{Se3, Se3State};
 pub use state_space::{PlannerRng, StateSpace};
-pub use surface::{Klein, Mobius, Plane, Point2, Sphere, Torus};
+pub use surface::{Klein, Mobius, Plane, Point2, Sphere, SpherePoint, Torus};

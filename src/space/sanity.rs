@@ -45,7 +45,7 @@ macro_rules! ensure {
 /// - `enforce_bounds` brings far-out coordinates (shifted by many extents) into bounds
 ///   and is idempotent;
 /// - `sample_near(a, r)` is in bounds and within `r` of `a`, for small and large `r`;
-/// - `state_from_coordinates(coordinates(a)) == a`; a wrong count or a NaN is rejected.
+/// - `state_from_coordinates(coordinates(a))` is `a` up to rounding; a wrong count or a NaN is rejected.
 pub fn check_space<S: StateSpace>(space: &S, seed: u64, trials: usize) -> Result<(), String> {
     let kind = space.kind();
     let extent = space.maximum_extent();
@@ -294,8 +294,9 @@ fn check_coordinates<S: StateSpace>(space: &S, a: &S::State, trial: usize) -> Re
         space.dimension()
     );
     match space.state_from_coordinates(&c) {
+        // Up to rounding: a space may store states differently from its coordinates.
         Ok(back) => ensure!(
-            back == *a,
+            space.distance(&back, a) <= 1e-12 * space.maximum_extent(),
             "{kind}: trial {trial}: {a:?} -> {c:?} -> {back:?}"
         ),
         Err(e) => {

@@ -1,9 +1,15 @@
 //! State validity (is this state free?) and motion validity (is this segment free?).
 
+mod continuous;
 mod motion;
+mod motion_check;
 mod obstacles;
+mod rigid;
 mod state;
 
+pub use continuous::ContinuousMotion;
 pub use motion::MotionValidator;
+pub use motion_check::MotionValidity;
 pub use obstacles::{Ball, Circle, PlaneObstacles, Polygon, SurfaceObstacles};
+pub use rigid::RigidValidity;
 pub use state::{AlwaysValid, StateValidity};

@@ -1,12 +1,14 @@
 //! The collapse-close-vertices pass.
 
+use super::{improves, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
 /// Cut out detours between vertices that are close to each other (OMPL's
 /// `collapseCloseVertices`): for each vertex `i` in turn, the farthest later vertex `j`
 /// (with `j > i + 1`) closer than `threshold` to it, whose direct segment is valid and
-/// shorter than the sub-path from `i` to `j`, replaces that sub-path.
+/// shorter (by more than [`MIN_GAIN`](super::MIN_GAIN)) than the sub-path from `i` to
+/// `j`, replaces that sub-path.
 ///
 /// Deterministic; distances are compared for all pairs (cheap), and only close pairs are
 /// motion-checked. Returns the number of vertices removed.
@@ -21,11 +23,16 @@ use crate::space::StateSpace;
 ///     .unwrap();
 /// // A loop: out to (5, 4) and back next to where it left.
 /// let mut path = vec![[1.0, 1.0], [4.0, 1.0], [5.0, 4.0], [4.1, 1.0], [9.0, 1.0]];
-/// assert_eq!(collapse(&p, &mut path, 0.5), 1);
+/// assert_eq!(collapse(&p, &mut path, 0.5, f64::INFINITY), 1);
 /// assert_eq!(path, vec![[1.0, 1.0], [4.0, 1.0], [4.1, 1.0], [9.0, 1.0]]);
 /// ```
-pub fn collapse<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, threshold: f64) -> usize {
-    if path.len() < 3 || !(threshold > 0.0) {
+pub fn collapse<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    threshold: f64,
+    max_deviation: f64,
+) -> usize {
+    if path.len() < 3 || threshold.is_nan() || threshold <= 0.0 {
         return 0;
     }
     let space = &problem.space;
@@ -37,7 +44,11 @@ pub fn collapse<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, thresho
         let mut cut = None;
         for j in (i + 2..path.len()).rev() {
             let d = space.distance(&path[i], &path[j]);
-            if d < threshold && d < cum[j] - cum[i] && problem.check_motion(&path[i], &path[j]) {
+            if d < threshold
+                && improves(d, cum[j] - cum[i])
+                && problem.check_motion(&path[i], &path[j])
+                && within_deviation(problem, &path[i..=j], &[path[i].clone(), path[j].clone()], max_deviation)
+            {
                 cut = Some(j);
                 break;
             }
@@ -48,7 +59,7 @@ pub fn collapse<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, thresho
                 .windows(2)
                 .map(|w| space.distance(&w[0], &w[1]))
                 .sum();
-            if space.distance(&path[i], &path[j]) < old {
+            if improves(space.distance(&path[i], &path[j]), old) {
                 path.drain(i + 1..j);
                 cum = cumulative(space, path);
             }
@@ -88,7 +99,7 @@ mod tests {
             [9.0, 5.0],
         ];
         let mut path = before.clone();
-        assert_eq!(collapse(&p, &mut path, 0.3), 2);
+        assert_eq!(collapse(&p, &mut path, 0.3, f64::INFINITY), 2);
         assert_eq!(
             path,
             vec![[1.0, 5.0], [2.0, 7.0], [2.1, 7.1], [5.0, 7.0], [9.0, 5.0]]
@@ -102,7 +113,7 @@ mod tests {
         let before = zigzag();
         for threshold in [0.1, 0.6, 1.2, 3.0] {
             let mut path = before.clone();
-            collapse(&p, &mut path, threshold);
+            collapse(&p, &mut path, threshold, f64::INFINITY);
             assert_invariants(&p, &before, &path);
         }
     }

@@ -1,12 +1,14 @@
 //! The corner-cutting pass.
 
-use super::improves;
+use super::{improves, on_check_grid, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
 /// Deterministic partial shortcuts around each bend: vertex `v` between `a` and `b` is
-/// replaced by two states `p` on `v → a` and `q` on `v → b`, both at distance `δ` from
-/// `v`, joined by the cut `p → q`.
+/// replaced by two states `p` on `v → a` and `q` on `v → b`, both at distance about `δ`
+/// from `v` (moved to the motion validator's check states on those segments, so that
+/// the shortened segments are checked where the originals were), joined by the cut
+/// `p → q`.
 ///
 /// `δ` starts at half the shorter of the two segments and halves until the cut and both
 /// shortened segments are valid, or the cut would gain at most `min_gain` (the gain
@@ -24,7 +26,7 @@ use crate::space::StateSpace;
 /// let p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 1.0], PlannerParams::default())
 ///     .unwrap();
 /// let mut path = vec![[1.0, 1.0], [5.0, 3.0], [9.0, 1.0]];
-/// assert_eq!(cut_corners(&p, &mut path, 0.0, 0.01, 100), 1);
+/// assert_eq!(cut_corners(&p, &mut path, 0.0, 0.01, 100, f64::INFINITY), 1);
 /// assert_eq!(path.len(), 4);
 /// assert!(p.path_cost(&path) < 2.0 * 20f64.sqrt());
 /// ```
@@ -34,6 +36,7 @@ pub fn cut_corners<S: StateSpace>(
     min_gain: f64,
     min_length: f64,
     max_vertices: usize,
+    max_deviation: f64,
 ) -> usize {
     let space = &problem.space;
     let min_length = min_length.max(f64::MIN_POSITIVE);
@@ -51,20 +54,28 @@ pub fn cut_corners<S: StateSpace>(
         }
         let mut delta = 0.5 * la.min(lb);
         let mut found = None;
+        let mut tried: Option<(S::State, S::State)> = None;
         while delta >= min_length {
-            let p = space.interpolate(v, a, delta / la);
-            let q = space.interpolate(v, b, delta / lb);
+            // p on a → v and q on v → b, on the segments' check grids where possible.
+            let p = on_check_grid(problem, a, v, 1.0 - delta / la);
+            let q = on_check_grid(problem, v, b, delta / lb);
+            if tried.as_ref().is_some_and(|(tp, tq)| *tp == p && *tq == q) {
+                delta *= 0.5;
+                continue; // snapped to the same cut as the last try
+            }
             let new = space.distance(a, &p) + space.distance(&p, &q) + space.distance(&q, b);
             if !improves(new, old) || old - new <= min_gain {
                 break; // smaller cuts gain even less
             }
-            if problem.check_motion(&p, &q)
+            if within_deviation(problem, &[a.clone(), v.clone(), b.clone()], &[a.clone(), p.clone(), q.clone(), b.clone()], max_deviation)
+                && problem.check_motion(&p, &q)
                 && problem.check_motion(a, &p)
                 && problem.check_motion(&q, b)
             {
                 found = Some((p, q));
                 break;
             }
+            tried = Some((p, q));
             delta *= 0.5;
         }
         match found {
@@ -93,7 +104,7 @@ mod tests {
         let apex = 5.0 + 4.0 * (0.25f64).asin().tan() + 1e-3;
         let before = vec![[1.0, 5.0], [5.0, apex], [9.0, 5.0]];
         let mut path = before.clone();
-        assert_eq!(cut_corners(&p, &mut path, 1e-6, 1e-4, 100), 1);
+        assert_eq!(cut_corners(&p, &mut path, 1e-6, 1e-4, 100, f64::INFINITY), 1);
         assert_eq!(path.len(), 4);
         assert!(p.path_cost(&path) < p.path_cost(&before) - 1e-3);
         assert_invariants(&p, &before, &path);
@@ -104,10 +115,10 @@ mod tests {
         let p = world();
         let before = zigzag();
         let mut path = before.clone();
-        assert!(cut_corners(&p, &mut path, 0.0, 1e-3, 100) > 0);
+        assert!(cut_corners(&p, &mut path, 0.0, 1e-3, 100, f64::INFINITY) > 0);
         assert_invariants(&p, &before, &path);
         let mut capped = before.clone();
-        cut_corners(&p, &mut capped, 0.0, 1e-3, before.len() + 3);
+        cut_corners(&p, &mut capped, 0.0, 1e-3, before.len() + 3, f64::INFINITY);
         assert_eq!(capped.len(), before.len() + 3);
         assert_invariants(&p, &before, &capped);
     }
@@ -117,11 +128,11 @@ mod tests {
         let p = world();
         let straight = vec![[1.0, 1.0], [2.0, 1.0], [3.0, 1.0]];
         let mut path = straight.clone();
-        assert_eq!(cut_corners(&p, &mut path, 0.0, 1e-3, 100), 0);
+        assert_eq!(cut_corners(&p, &mut path, 0.0, 1e-3, 100, f64::INFINITY), 0);
         assert_eq!(path, straight);
         let bend = vec![[1.0, 1.0], [2.0, 1.01], [3.0, 1.0]];
         let mut path = bend.clone();
-        assert_eq!(cut_corners(&p, &mut path, 1e-3, 1e-3, 100), 0);
+        assert_eq!(cut_corners(&p, &mut path, 1e-3, 1e-3, 100, f64::INFINITY), 0);
         assert_eq!(path, bend);
     }
 }

@@ -4,21 +4,29 @@
 //! Every pass edits a path in place and
 //! - keeps its end points (the first and last state are never touched);
 //! - motion-checks every segment it creates with [`Problem::check_motion`], in path order
-//!   (as [`Problem::check_path`] does), so a valid path stays valid and no segment jumps
-//!   over an obstacle;
+//!   (as [`Problem::check_path`] does), so a valid path stays valid and no new segment
+//!   crosses an obstacle (at the motion validator's resolution);
 //! - never increases the path's cost: a move is kept only when it lowers the cost of the
 //!   part of the path it changes by more than [`MIN_GAIN`] (relative), so that no work is
 //!   spent on, and no churn caused by, moves that gain only rounding noise; the one
 //!   cost-neutral edit, splitting a segment, is allowed a relative slack of [`ROUNDING`].
 //!
-//! Each pass returns how many edits it made.
+//! Each pass returns how many edits it made. Passes that cut an existing segment
+//! ([`subdivide`], [`shortcut`], [`cut_corners`]) cut it at one of the states the motion
+//! validator checks on it, so that its pieces are checked where it was: a segment valid
+//! at its check states may clip an obstacle between them, and re-checking its pieces at
+//! shifted states would otherwise often fail and freeze it in place.
+//!
+//! Note that a valid straight shortcut may pass an obstacle on its other side: like
+//! OMPL's, these passes keep the path collision-free but do not promise to keep its
+//! homotopy class.
 //!
 //! | pass | what it does |
 //! |---|---|
 //! | [`subdivide`] | splits long segments (bounded vertex count) |
 //! | [`perturb`] | random local moves of single vertices, shrinking radius |
 //! | [`shortcut`] | random shortcuts between points inside segments (OMPL's `shortcutPath`) |
-//! | [`reduce`] | greedy sweep dropping vertices whose neighbours see each other |
+//! | [`reduce`] | drops redundant vertices: bisection, then a greedy string-pulling sweep |
 //! | [`collapse`] | cuts out loops between close vertices |
 //! | [`cut_corners`] | deterministic partial shortcuts around each bend |
 //! | [`smooth`] | moves vertices toward the midpoint of their neighbours |
@@ -37,7 +45,7 @@ mod subdivide;
 pub use collapse::collapse;
 pub use cut::cut_corners;
 pub use perturb::perturb;
-pub use reduce::reduce;
+pub use reduce::{BISECT_BENDS, reduce};
 pub use shortcut::shortcut;
 pub use smooth::smooth;
 pub use subdivide::subdivide;
@@ -60,15 +68,61 @@ pub(crate) fn improves(new: f64, old: f64) -> bool {
     new < old - MIN_GAIN * old.abs()
 }
 
-/// How much longer the way through `v` is than the segment `a → b`: zero (up to
-/// rounding) when `v` lies on that segment, so that no move of `v` can shorten the path.
-pub(crate) fn excess<S: crate::space::StateSpace>(
-    space: &S,
+/// The state a fraction `t` along the segment `a → b`, moved to the nearest of the states
+/// the motion validator checks on that segment (`k / n` of the way for `n` =
+/// ⌈length / resolution⌉, as [`MotionValidator::check`] does), unless that would be an
+/// end of the segment.
+///
+/// A piece of the segment cut there is checked at the segment's own check states (up to
+/// rounding), so a piece of a valid segment stays valid. This only makes cuts likelier to
+/// succeed: every piece is still motion-checked, and should the validator's scheme change,
+/// nothing but the success rate changes.
+///
+/// [`MotionValidator::check`]: crate::validity::MotionValidator::check
+/// Whether replacing the sub-path `old` by `new` (same end points) moves the path by at most
+/// `max_deviation` (symmetric Hausdorff distance). Every pass asks this before it edits, so
+/// one edit is a small deformation: it cannot jump to the far side of an obstacle wider than
+/// about `2 · max_deviation`, which keeps the optimizer local (it converges to the mode whose
+/// basin the path is in instead of switching homotopy class through a long shortcut).
+/// A non-finite or non-positive `max_deviation` disables the test.
+pub fn within_deviation<S: crate::space::StateSpace>(
+    problem: &crate::problem::Problem<S>,
+    old: &[S::State],
+    new: &[S::State],
+    max_deviation: f64,
+) -> bool {
+    if !(max_deviation.is_finite() && max_deviation > 0.0) {
+        return true;
+    }
+    let space = &problem.space;
+    // Each point of either piece is within half that piece's length of a shared end
+    // point, so two short pieces cannot deviate by more than `max_deviation`.
+    let length = |p: &[S::State]| -> f64 { p.windows(2).map(|w| space.distance(&w[0], &w[1])).sum() };
+    if length(old).max(length(new)) <= 2.0 * max_deviation {
+        return true;
+    }
+    let step = max_deviation / 2.0;
+    let a = crate::modes::densify(space, old, step);
+    let b = crate::modes::densify(space, new, step);
+    let kind = crate::modes::Equivalence::Symmetric;
+    crate::modes::hausdorff(space, &a, &b, kind, max_deviation) <= max_deviation
+}
+
+pub(crate) fn on_check_grid<S: crate::space::StateSpace>(
+    problem: &crate::problem::Problem<S>,
     a: &S::State,
-    v: &S::State,
     b: &S::State,
-) -> f64 {
-    space.distance(a, v) + space.distance(v, b) - space.distance(a, b)
+    t: f64,
+) -> S::State {
+    let space = &problem.space;
+    let n = (space.distance(a, b) / problem.motion.resolution()).ceil();
+    if (2.0..1e9).contains(&n) {
+        let k = (t * n).round();
+        if k >= 1.0 && k <= n - 1.0 {
+            return space.interpolate(a, b, k / n);
+        }
+    }
+    space.interpolate(a, b, t)
 }
 
 #[cfg(test)]

@@ -1,6 +1,6 @@
 //! The perturb pass.
 
-use super::improves;
+use super::{improves, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
@@ -27,7 +27,7 @@ use rand::RngExt;
 ///     .unwrap();
 /// let mut path = vec![[1.0, 1.0], [5.0, 2.0], [9.0, 1.0]];
 /// let mut rng = PlannerRng::seed_from_u64(3);
-/// assert!(perturb(&p, &mut path, &mut rng, 50, 0.5, 0.01) > 0);
+/// assert!(perturb(&p, &mut path, &mut rng, 50, 0.5, 0.01, f64::INFINITY) > 0);
 /// assert!(path[1][1] < 2.0);
 /// ```
 pub fn perturb<S: StateSpace>(
@@ -37,9 +37,10 @@ pub fn perturb<S: StateSpace>(
     attempts: usize,
     max_step: f64,
     min_step: f64,
+    max_deviation: f64,
 ) -> usize {
     let n = path.len();
-    if n < 3 || attempts == 0 || !(max_step > 0.0) {
+    if n < 3 || attempts == 0 || max_step.is_nan() || max_step <= 0.0 {
         return 0;
     }
     let space = &problem.space;
@@ -50,18 +51,37 @@ pub fn perturb<S: StateSpace>(
     } else {
         1.0
     };
+    // Vertices where the path bends: moving any other vertex cannot shorten the path.
+    let bends = |path: &[S::State]| -> Vec<usize> {
+        (1..n - 1)
+            .filter(|&i| {
+                let (a, v, b) = (&path[i - 1], &path[i], &path[i + 1]);
+                let through = space.distance(a, v) + space.distance(v, b);
+                improves(space.distance(a, b), through)
+            })
+            .collect()
+    };
+    let mut candidates = bends(path);
     let mut radius = max_step;
     let mut kept = 0;
     for _ in 0..attempts {
-        let i = rng.random_range(1..n - 1);
+        if candidates.is_empty() {
+            break;
+        }
+        let i = candidates[rng.random_range(0..candidates.len())];
         let candidate = space.sample_near(&path[i], radius, rng);
         radius *= shrink;
         let (a, v, b) = (&path[i - 1], &path[i], &path[i + 1]);
         let old = space.distance(a, v) + space.distance(v, b);
         let new = space.distance(a, &candidate) + space.distance(&candidate, b);
-        if new < old && problem.check_motion(a, &candidate) && problem.check_motion(&candidate, b) {
+        if improves(new, old)
+            && within_deviation(problem, &[a.clone(), v.clone(), b.clone()], &[a.clone(), candidate.clone(), b.clone()], max_deviation)
+            && problem.check_motion(a, &candidate)
+            && problem.check_motion(&candidate, b)
+        {
             path[i] = candidate;
             kept += 1;
+            candidates = bends(path);
         }
     }
     kept
@@ -80,7 +100,7 @@ mod tests {
             let before = zigzag();
             let mut path = before.clone();
             let mut rng = PlannerRng::seed_from_u64(seed);
-            assert!(perturb(&p, &mut path, &mut rng, 40, 0.3, 0.003) > 0);
+            assert!(perturb(&p, &mut path, &mut rng, 40, 0.3, 0.003, f64::INFINITY) > 0);
             assert_eq!(path.len(), before.len());
             assert!(p.path_cost(&path) < p.path_cost(&before));
             assert_invariants(&p, &before, &path);
@@ -94,7 +114,7 @@ mod tests {
         let before = vec![[1.0, 5.0], [5.0, 6.05], [9.0, 5.0]];
         let mut path = before.clone();
         let mut rng = PlannerRng::seed_from_u64(7);
-        perturb(&p, &mut path, &mut rng, 200, 0.5, 0.001);
+        perturb(&p, &mut path, &mut rng, 200, 0.5, 0.001, f64::INFINITY);
         assert_invariants(&p, &before, &path);
     }
 
@@ -103,7 +123,7 @@ mod tests {
         let p = world();
         let mut path = zigzag();
         let mut rng = PlannerRng::seed_from_u64(7);
-        assert_eq!(perturb(&p, &mut path, &mut rng, 10, 0.0, 0.0), 0);
+        assert_eq!(perturb(&p, &mut path, &mut rng, 10, 0.0, 0.0, f64::INFINITY), 0);
         assert_eq!(path, zigzag());
     }
 }

@@ -1,15 +1,17 @@
 //! The reduce-vertices pass.
 
-use super::improves;
+use super::{improves, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
 /// Drop redundant vertices, deterministically, in two phases.
 ///
-/// 1. Top-down bisection: if the segment joining the ends of a sub-path is valid and
-///    shorter, it replaces the sub-path; otherwise the sub-path is split at its middle
-///    vertex and both halves are tried. Valid segments are accepted as soon as found, so
-///    a jagged path costs about one check of its length plus quickly failing checks.
+/// 1. When more than [`BISECT_BENDS`] vertices bend (a jagged path), a top-down
+///    bisection: if the segment joining the ends of a sub-path is valid and shorter, it
+///    replaces the sub-path; otherwise the sub-path is split at its middle vertex and both
+///    halves are tried. Valid segments are accepted as soon as found, so a jagged path
+///    costs about one check of its length plus quickly failing checks, where the sweep
+///    alone would check ever longer segments from each kept vertex.
 /// 2. One greedy sweep from start to goal: a vertex is dropped whenever the segment from
 ///    the last kept vertex to the vertex after it is valid and shorter; repeated drops
 ///    from the same kept vertex make this a forward "string pulling".
@@ -29,21 +31,34 @@ use crate::space::StateSpace;
 /// let p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 1.0], PlannerParams::default())
 ///     .unwrap();
 /// let mut path = vec![[1.0, 1.0], [3.0, 4.0], [5.0, 1.0], [7.0, 2.0], [9.0, 1.0]];
-/// assert_eq!(reduce(&p, &mut path), 3);
+/// assert_eq!(reduce(&p, &mut path, f64::INFINITY), 3);
 /// assert_eq!(path, vec![[1.0, 1.0], [9.0, 1.0]]);
 /// ```
-pub fn reduce<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) -> usize {
+pub fn reduce<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation: f64) -> usize {
     let n = path.len();
     if n < 3 {
         return 0;
     }
-    bisect(problem, path);
-    sweep(problem, path);
+    let space = &problem.space;
+    let bends = path
+        .windows(3)
+        .filter(|w| {
+            let old = space.distance(&w[0], &w[1]) + space.distance(&w[1], &w[2]);
+            improves(space.distance(&w[0], &w[2]), old)
+        })
+        .count();
+    if bends > BISECT_BENDS {
+        bisect(problem, path, max_deviation);
+    }
+    sweep(problem, path, max_deviation);
     n - path.len()
 }
 
+/// [`reduce`] starts with a bisection phase when more vertices than this bend.
+pub const BISECT_BENDS: usize = 8;
+
 /// Phase 1 of [`reduce`].
-fn bisect<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
+fn bisect<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation: f64) {
     let space = &problem.space;
     let n = path.len();
     // cum[k]: length of the path up to vertex k.
@@ -63,7 +78,9 @@ fn bisect<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
         if !improves(space.distance(a, b), cum[j] - cum[i]) {
             continue; // the sub-path runs along its chord: nothing to gain inside
         }
-        if problem.check_motion(a, b) {
+        if problem.check_motion(a, b)
+            && within_deviation(problem, &path[i..=j], &[a.clone(), b.clone()], max_deviation)
+        {
             keep[i + 1..j].iter_mut().for_each(|k| *k = false);
         } else if j - i > 2 {
             let mid = (i + j) / 2;
@@ -79,7 +96,7 @@ fn bisect<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
 }
 
 /// Phase 2 of [`reduce`].
-fn sweep<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
+fn sweep<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation: f64) {
     let n = path.len();
     if n < 3 {
         return;
@@ -87,6 +104,8 @@ fn sweep<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
     let space = &problem.space;
     let mut out: Vec<S::State> = Vec::with_capacity(n);
     out.push(path[0].clone());
+    // Index in `path` of the last kept vertex (the anchor).
+    let mut anchor_index = 0;
     // Length of the segment from the last kept vertex to path[k].
     let mut to_current = space.distance(&path[0], &path[1]);
     for k in 1..n - 1 {
@@ -96,10 +115,19 @@ fn sweep<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
         let direct = space.distance(anchor, next);
         if v == anchor || v == next {
             to_current = if v == anchor { after } else { to_current };
-        } else if improves(direct, to_current + after) && problem.check_motion(anchor, next) {
+        } else if improves(direct, to_current + after)
+            && problem.check_motion(anchor, next)
+            && within_deviation(
+                problem,
+                &path[anchor_index..=k + 1],
+                &[anchor.clone(), next.clone()],
+                max_deviation,
+            )
+        {
             to_current = direct;
         } else {
             out.push(v.clone());
+            anchor_index = k;
             to_current = after;
         }
     }
@@ -117,7 +145,7 @@ mod tests {
         let p = world();
         let before = zigzag();
         let mut path = before.clone();
-        let dropped = reduce(&p, &mut path);
+        let dropped = reduce(&p, &mut path, f64::INFINITY);
         assert!(dropped > 0);
         assert!(path.len() >= 3, "the straight line crosses the disc");
         assert_invariants(&p, &before, &path);
@@ -128,7 +156,7 @@ mod tests {
         let p = world();
         let before = vec![[1.0, 1.0], [2.0, 1.0], [3.0, 1.0], [4.0, 1.0]];
         let mut path = before.clone();
-        assert_eq!(reduce(&p, &mut path), 0);
+        assert_eq!(reduce(&p, &mut path, f64::INFINITY), 0);
         assert_eq!(path, before);
         let before = vec![
             [1.0, 1.0],
@@ -139,7 +167,7 @@ mod tests {
             [4.0, 1.0],
         ];
         let mut path = before.clone();
-        reduce(&p, &mut path);
+        reduce(&p, &mut path, f64::INFINITY);
         assert_eq!(path, vec![[1.0, 1.0], [4.0, 1.0]]);
         assert_invariants(&p, &before, &path);
     }
@@ -149,7 +177,7 @@ mod tests {
         let p = world();
         let before = vec![[1.0, 5.0], [5.0, 7.0], [9.0, 5.0]];
         let mut path = before.clone();
-        assert_eq!(reduce(&p, &mut path), 0);
+        assert_eq!(reduce(&p, &mut path, f64::INFINITY), 0);
         assert_eq!(path, before);
     }
 }

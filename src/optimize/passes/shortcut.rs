@@ -1,6 +1,6 @@
 //! The shortcut pass.
 
-use super::improves;
+use super::{improves, on_check_grid, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
@@ -10,7 +10,8 @@ use rand::RngExt;
 /// Each of `attempts` draws a point at a uniform arc-length position along the path and a
 /// second one within `range_ratio` × the path's length of it. A point closer than
 /// `snap_ratio` × the path's length to a vertex snaps to that vertex; otherwise it lies
-/// inside a segment, so shortcuts also cut corners partially. When the two points are
+/// inside a segment (at the nearest of the motion validator's check states there), so
+/// shortcuts also cut corners partially. When the two points are
 /// separated by at least one vertex, the direct segment between them replaces the
 /// sub-path if the new pieces are all valid (the shortcut itself is checked first, as the
 /// likeliest to collide) and the part of the path they change gets shorter (by more than
@@ -27,7 +28,7 @@ use rand::RngExt;
 ///     .unwrap();
 /// let mut path = vec![[1.0, 1.0], [5.0, 5.0], [9.0, 1.0]];
 /// let mut rng = PlannerRng::seed_from_u64(3);
-/// assert!(shortcut(&p, &mut path, &mut rng, 20, 1.0, 0.01) > 0);
+/// assert!(shortcut(&p, &mut path, &mut rng, 20, 1.0, 0.01, f64::INFINITY) > 0);
 /// assert!(p.path_cost(&path) < 2.0 * 32f64.sqrt());
 /// ```
 pub fn shortcut<S: StateSpace>(
@@ -37,6 +38,7 @@ pub fn shortcut<S: StateSpace>(
     attempts: usize,
     range_ratio: f64,
     snap_ratio: f64,
+    max_deviation: f64,
 ) -> usize {
     let space = &problem.space;
     let mut taken = 0;
@@ -46,7 +48,7 @@ pub fn shortcut<S: StateSpace>(
             break;
         }
         let total = *cum.last().expect("a path of at least 3 states");
-        if !(total > 0.0) {
+        if total.is_nan() || total <= 0.0 {
             break;
         }
         let range = range_ratio.clamp(0.0, 1.0) * total;
@@ -62,8 +64,8 @@ pub fn shortcut<S: StateSpace>(
         if right < left + 2 {
             continue; // no vertex between the two points: nothing to cut
         }
-        let pa = a.state(space, path);
-        let pb = b.state(space, path);
+        let pa = a.state(problem, path);
+        let pb = b.state(problem, path);
         // The changed part runs from path[left] to path[right].
         let old: f64 = path[left..=right]
             .windows(2)
@@ -85,6 +87,7 @@ pub fn shortcut<S: StateSpace>(
         if !improves(new, old)
             || !valid(cut)
             || !(0..pieces.len() - 1).all(|k| k == cut || valid(k))
+            || !within_deviation(problem, &path[left..=right], &pieces, max_deviation)
         {
             continue;
         }
@@ -120,11 +123,13 @@ impl Point {
         }
     }
 
-    /// The new state the point adds to the path, if it is not a vertex.
-    fn state<S: StateSpace>(self, space: &S, path: &[S::State]) -> Option<S::State> {
+    /// The new state the point adds to the path, if it is not a vertex (moved to the
+    /// nearest check state of its segment, so that the segment's pieces are checked where
+    /// the segment was).
+    fn state<S: StateSpace>(self, problem: &Problem<S>, path: &[S::State]) -> Option<S::State> {
         match self {
             Point::Vertex(_) => None,
-            Point::Inside(s, t) => Some(space.interpolate(&path[s], &path[s + 1], t)),
+            Point::Inside(s, t) => Some(on_check_grid(problem, &path[s], &path[s + 1], t)),
         }
     }
 }
@@ -168,7 +173,7 @@ mod tests {
             let before = zigzag();
             let mut path = before.clone();
             let mut rng = PlannerRng::seed_from_u64(seed);
-            let taken = shortcut(&p, &mut path, &mut rng, 30, 0.5, 0.005);
+            let taken = shortcut(&p, &mut path, &mut rng, 30, 0.5, 0.005, f64::INFINITY);
             assert!(taken > 0);
             assert!(p.path_cost(&path) < p.path_cost(&before));
             assert_invariants(&p, &before, &path);
@@ -182,7 +187,7 @@ mod tests {
         let before = vec![[1.0, 5.0], [5.0, 8.0], [9.0, 5.0]];
         let mut path = before.clone();
         let mut rng = PlannerRng::seed_from_u64(1);
-        assert!(shortcut(&p, &mut path, &mut rng, 20, 1.0, 0.0) > 0);
+        assert!(shortcut(&p, &mut path, &mut rng, 20, 1.0, 0.0, f64::INFINITY) > 0);
         assert!(path.len() > 3);
         assert_invariants(&p, &before, &path);
     }

@@ -1,20 +1,22 @@
 //! The smoothing pass.
 
-use super::improves;
+use super::{improves, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
 /// B-spline-like smoothing (in the spirit of OMPL's `smoothBSpline`), made monotone:
-/// in each of `rounds` sweeps, every interior vertex moves toward the midpoint of its two
-/// neighbours, by the largest fraction among 1, 1/2, 1/4, … (down to `2^-halvings`) that
-/// keeps both of its segments valid and shortens them (by more than
-/// [`MIN_GAIN`](super::MIN_GAIN)); vertices on the segment of their neighbours are skipped.
+/// in each of `rounds` sweeps, every interior vertex where the path bends moves toward the
+/// midpoint of its two neighbours, by the largest fraction among 1, 1/2, 1/4, … (down to
+/// `2^-halvings`) that keeps both of its segments valid and shortens them (by more than
+/// [`MIN_GAIN`](super::MIN_GAIN)).
 ///
 /// In a Euclidean (or locally Euclidean) metric the length of the two segments is convex
-/// along the way to the midpoint, where it is smallest, so every fraction shortens them;
-/// the halving therefore only searches for validity, and a vertex pressed against an
-/// obstacle gets at least halfway to its contact point per sweep. Deterministic. Returns
-/// the number of moves.
+/// along the way to the midpoint, where it is smallest, so every fraction shortens them
+/// and the halving only searches for validity: a vertex pressed against an obstacle gets
+/// at least halfway to its contact per sweep. (A vertex pinned by a segment that grazes
+/// an obstacle may not move at all; [`cut_corners`](super::cut_corners) and
+/// [`perturb`](super::perturb) take care of those.)
+/// Deterministic. Returns the number of moves.
 ///
 /// ```
 /// use pathmodes::optimize::passes::smooth;
@@ -25,7 +27,7 @@ use crate::space::StateSpace;
 /// let p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 1.0], PlannerParams::default())
 ///     .unwrap();
 /// let mut path = vec![[1.0, 1.0], [5.0, 3.0], [9.0, 1.0]];
-/// assert_eq!(smooth(&p, &mut path, 1, 4), 1);
+/// assert_eq!(smooth(&p, &mut path, 1, 4, f64::INFINITY), 1);
 /// assert_eq!(path[1], [5.0, 1.0]);
 /// ```
 pub fn smooth<S: StateSpace>(
@@ -33,6 +35,7 @@ pub fn smooth<S: StateSpace>(
     path: &mut Path<S>,
     rounds: usize,
     halvings: u32,
+    max_deviation: f64,
 ) -> usize {
     let n = path.len();
     if n < 3 {
@@ -54,7 +57,10 @@ pub fn smooth<S: StateSpace>(
             for _ in 0..=halvings {
                 let s = space.interpolate(v, &mid, t);
                 let new = space.distance(a, &s) + space.distance(&s, b);
-                if improves(new, old) && problem.check_motion(a, &s) && problem.check_motion(&s, b)
+                if improves(new, old)
+                    && within_deviation(problem, &[a.clone(), v.clone(), b.clone()], &[a.clone(), s.clone(), b.clone()], max_deviation)
+                    && problem.check_motion(a, &s)
+                    && problem.check_motion(&s, b)
                 {
                     found = Some(s);
                     break;
@@ -84,7 +90,7 @@ mod tests {
         let p = world();
         let before = zigzag();
         let mut path = before.clone();
-        assert!(smooth(&p, &mut path, 5, 6) > 0);
+        assert!(smooth(&p, &mut path, 5, 6, f64::INFINITY) > 0);
         assert_eq!(path.len(), before.len());
         assert!(p.path_cost(&path) < p.path_cost(&before));
         assert_invariants(&p, &before, &path);
@@ -95,7 +101,7 @@ mod tests {
         let p = world();
         let before = vec![[1.0, 5.0], [5.0, 8.0], [9.0, 5.0]];
         let mut path = before.clone();
-        smooth(&p, &mut path, 20, 10);
+        smooth(&p, &mut path, 20, 10, f64::INFINITY);
         assert_invariants(&p, &before, &path);
         // The tangent lines from (1, 5) and (9, 5) meet at height 5 + 4 tan(asin(1/4)).
         let apex = 5.0 + 4.0 * (0.25f64).asin().tan();

@@ -1,13 +1,15 @@
 //! The subdivide pass.
 
-use super::not_costlier;
+use super::{not_costlier, on_check_grid};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
-/// Split every segment longer than `max_segment` into equal pieces (along the space's
-/// shortest segment), so that later passes have vertices to move where the path bends.
+/// Split every segment longer than `max_segment` into about equal pieces (along the
+/// space's shortest segment, at the motion validator's check states), so that later
+/// passes have vertices to move where the path bends.
 ///
-/// The path never grows beyond `max_vertices` vertices: when splitting everything at
+/// Pieces are `max_segment` long or less, give or take one check step of the motion
+/// validator. The path never grows beyond `max_vertices` vertices: when splitting everything at
 /// `max_segment` would need more, the piece length is raised to fit (so the budget is
 /// shared fairly along the path). A segment is split only when its pieces are
 /// motion-valid and their total length does not exceed the segment's (up to rounding).
@@ -23,7 +25,7 @@ use crate::space::StateSpace;
 ///     .unwrap();
 /// let mut path = vec![[1.0, 1.0], [9.0, 1.0]];
 /// assert_eq!(subdivide(&p, &mut path, 1.0, 100), 7);
-/// assert_eq!(path[1], [2.0, 1.0]);
+/// assert!((path[1][0] - 2.0).abs() < 0.1); // on the check grid near (2, 1)
 /// ```
 pub fn subdivide<S: StateSpace>(
     problem: &Problem<S>,
@@ -32,7 +34,7 @@ pub fn subdivide<S: StateSpace>(
     max_vertices: usize,
 ) -> usize {
     let budget = max_vertices.saturating_sub(path.len());
-    if path.len() < 2 || budget == 0 || !(max_segment > 0.0) {
+    if path.len() < 2 || budget == 0 || max_segment.is_nan() || max_segment <= 0.0 {
         return 0;
     }
     let space = &problem.space;
@@ -50,9 +52,17 @@ pub fn subdivide<S: StateSpace>(
         let (a, b) = (&w[0], &w[1]);
         let pieces = ((d / piece).ceil() as usize).clamp(1, left + 1);
         if pieces > 1 {
-            let inner: Vec<S::State> = (1..pieces)
-                .map(|k| space.interpolate(a, b, k as f64 / pieces as f64))
+            // Split points on the motion validator's check grid of the segment, so that
+            // the pieces are checked where the segment was; evenly when the grid is too
+            // coarse to give distinct points.
+            let mut inner: Vec<S::State> = (1..pieces)
+                .map(|k| on_check_grid(problem, a, b, k as f64 / pieces as f64))
                 .collect();
+            if inner.windows(2).any(|w| w[0] == w[1]) {
+                inner = (1..pieces)
+                    .map(|k| space.interpolate(a, b, k as f64 / pieces as f64))
+                    .collect();
+            }
             let mut cost = 0.0;
             let mut valid = true;
             let mut prev = a;
@@ -89,9 +99,11 @@ mod tests {
         let n = subdivide(&p, &mut path, 0.5, 100);
         assert_eq!(n, 7 + 15 + 7);
         assert_invariants(&p, &before, &path);
+        // Pieces are at most max_segment, give or take one check step.
+        let step = p.motion.resolution();
         assert!(
             path.windows(2)
-                .all(|w| p.space.distance(&w[0], &w[1]) <= 0.5 + 1e-12)
+                .all(|w| p.space.distance(&w[0], &w[1]) <= 0.5 + step)
         );
     }
 

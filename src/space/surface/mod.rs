@@ -11,7 +11,7 @@ pub use area::{AreaSampler, Parametrization};
 pub use klein::Klein;
 pub use mobius::Mobius;
 pub use plane::Plane;
-pub use sphere::Sphere;
+pub use sphere::{Sphere, SpherePoint};
 pub use torus::Torus;
 
 use crate::error::{Error, Result};

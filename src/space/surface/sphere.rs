@@ -1,7 +1,6 @@
 //! The sphere of radius `r` with the great-circle metric.
 
-use super::area::wrap_pi;
-use super::{Parametrization, Point2, point2_from};
+use super::{Parametrization, point2_from};
 use crate::error::{Error, Result};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
@@ -11,21 +10,95 @@ use std::f64::consts::{PI, TAU};
 /// polar angle `φ ∈ [0, π]`, embedded as `(r sinφ cosθ, r sinφ sinθ, r cosφ)`.
 ///
 /// Unlike the other surfaces, distance is the great-circle distance (`r` times the angle
-/// between the two points) and interpolation follows the great circle (slerp).
+/// between the two points) and interpolation follows the great circle (slerp). A state is
+/// a [`SpherePoint`], a unit vector: distances then cost one `atan2` instead of six
+/// trigonometric calls, and the planner computes millions of them. Problem and result
+/// files still use `(θ, φ)`.
 ///
 /// ```
 /// use pathmodes::prelude::*;
-/// use pathmodes::space::Sphere;
+/// use pathmodes::space::{Sphere, SpherePoint};
 /// let s = Sphere::paper();
-/// let north = [0.0, 0.0];
-/// let equator = [1.0, std::f64::consts::FRAC_PI_2];
+/// let north = SpherePoint::from_angles(0.0, 0.0);
+/// let equator = SpherePoint::from_angles(1.0, std::f64::consts::FRAC_PI_2);
 /// assert!((s.distance(&north, &equator) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
 /// assert!((s.maximum_extent() - std::f64::consts::PI).abs() < 1e-12);
 /// assert!((s.measure() - 4.0 * std::f64::consts::PI).abs() < 1e-12);
-/// let [theta, phi] = s.project([0.5, 0.7, -0.5]);
+/// let [theta, phi] = s.project([0.5, 0.7, -0.5]).angles();
 /// assert!((theta - 0.9505).abs() < 1e-4 && (phi - 2.0973).abs() < 1e-4);
 /// assert!(Sphere::new(0.0).is_err());
 /// ```
+/// A point of a sphere, stored as the unit vector from the centre.
+///
+/// ```
+/// use pathmodes::space::SpherePoint;
+/// let p = SpherePoint::from_angles(0.9505, 2.0973);
+/// let [theta, phi] = p.angles();
+/// assert!((theta - 0.9505).abs() < 1e-12 && (phi - 2.0973).abs() < 1e-12);
+/// assert!((p.direction().iter().map(|c| c * c).sum::<f64>() - 1.0).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpherePoint([f64; 3]);
+
+impl SpherePoint {
+    /// The point at azimuth `theta` and polar angle `phi`.
+    pub fn from_angles(theta: f64, phi: f64) -> Self {
+        let (st, ct) = theta.sin_cos();
+        let (sp, cp) = phi.sin_cos();
+        Self([sp * ct, sp * st, cp])
+    }
+
+    /// The point in the direction of `p` (the origin maps to the north pole).
+    pub fn from_direction(p: [f64; 3]) -> Self {
+        let n = norm(p);
+        if n > 0.0 && n.is_finite() {
+            Self(p.map(|c| c / n))
+        } else {
+            Self([0.0, 0.0, 1.0])
+        }
+    }
+
+    /// The unit vector.
+    pub fn direction(&self) -> [f64; 3] {
+        self.0
+    }
+
+    /// `[θ, φ]`: azimuth in `[-π, π)`, polar angle in `[0, π]`.
+    pub fn angles(&self) -> [f64; 2] {
+        let [x, y, z] = self.0;
+        let theta = y.atan2(x);
+        [if theta >= PI { -PI } else { theta }, x.hypot(y).atan2(z)]
+    }
+}
+
+#[inline]
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[inline]
+fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+#[inline]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// A unit vector orthogonal to `a` (for antipodal interpolation).
+fn orthogonal(a: [f64; 3]) -> [f64; 3] {
+    let helper = if a[2].abs() < 0.9 { [0.0, 0.0, 1.0] } else { [1.0, 0.0, 0.0] };
+    let c = cross(a, helper);
+    let n = norm(c);
+    c.map(|x| x / n)
+}
+
+/// The sphere of radius `r`; see the module documentation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sphere {
     radius: f64,
@@ -52,38 +125,14 @@ impl Sphere {
         self.radius
     }
 
-    /// The state whose point is the central projection of `p` onto the sphere (exact).
-    /// The origin maps to the north pole.
-    pub fn project(&self, p: [f64; 3]) -> Point2 {
-        from_direction(p)
+    /// The state in the direction of the 3-D point `p` (its closest surface point).
+    pub fn project(&self, p: [f64; 3]) -> SpherePoint {
+        SpherePoint::from_direction(p)
     }
-
-    /// The unit vector of a state.
-    #[inline]
-    fn direction(s: &Point2) -> [f64; 3] {
-        let (st, ct) = s[0].sin_cos();
-        let (sp, cp) = s[1].sin_cos();
-        [sp * ct, sp * st, cp]
-    }
-
-    /// The unit vector along increasing `φ` at a state (tangent, orthogonal to it).
-    #[inline]
-    fn meridian(s: &Point2) -> [f64; 3] {
-        let (st, ct) = s[0].sin_cos();
-        let (sp, cp) = s[1].sin_cos();
-        [cp * ct, cp * st, -sp]
-    }
-}
-
-/// The state in canonical range of a (not necessarily unit) direction.
-#[inline]
-fn from_direction([x, y, z]: [f64; 3]) -> Point2 {
-    let theta = y.atan2(x);
-    [if theta >= PI { -PI } else { theta }, x.hypot(y).atan2(z)]
 }
 
 impl StateSpace for Sphere {
-    type State = Point2;
+    type State = SpherePoint;
 
     fn kind(&self) -> &'static str {
         "sphere"
@@ -93,80 +142,58 @@ impl StateSpace for Sphere {
         2
     }
 
-    fn distance(&self, a: &Point2, b: &Point2) -> f64 {
-        // Vincenty's formula: accurate for near and for antipodal points alike.
-        let (s1, c1) = a[1].sin_cos();
-        let (s2, c2) = b[1].sin_cos();
-        let (sd, cd) = (b[0] - a[0]).sin_cos();
-        let across = s2 * sd;
-        let along = s1 * c2 - c1 * s2 * cd;
-        let cosine = c1 * c2 + s1 * s2 * cd;
-        self.radius * (across * across + along * along).sqrt().atan2(cosine)
+    fn distance(&self, a: &SpherePoint, b: &SpherePoint) -> f64 {
+        // atan2(|a × b|, a · b): accurate for near and antipodal points alike.
+        self.radius * norm(cross(a.0, b.0)).atan2(dot(a.0, b.0))
     }
 
-    fn interpolate(&self, a: &Point2, b: &Point2, t: f64) -> Point2 {
+    fn interpolate(&self, a: &SpherePoint, b: &SpherePoint, t: f64) -> SpherePoint {
         if t == 0.0 {
-            let mut s = *a;
-            self.enforce_bounds(&mut s);
-            return s;
+            return *a;
         }
-        let pa = Self::direction(a);
-        let pb = Self::direction(b);
-        let dot = pa[0] * pb[0] + pa[1] * pb[1] + pa[2] * pb[2];
-        let w = [
-            pb[0] - dot * pa[0],
-            pb[1] - dot * pa[1],
-            pb[2] - dot * pa[2],
-        ];
-        let wn = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
-        let p = if wn > 1e-12 {
+        if t == 1.0 {
+            return *b;
+        }
+        let (pa, pb) = (a.0, b.0);
+        let d = dot(pa, pb);
+        let w = [pb[0] - d * pa[0], pb[1] - d * pa[1], pb[2] - d * pa[2]];
+        let wn = norm(w);
+        if wn > 1e-12 {
             // Slerp: rotate a toward b in their common plane.
-            let (s, c) = (t * wn.atan2(dot)).sin_cos();
-            [
-                c * pa[0] + s * w[0] / wn,
-                c * pa[1] + s * w[1] / wn,
-                c * pa[2] + s * w[2] / wn,
-            ]
-        } else if dot > 0.0 {
-            // (Nearly) the same point: any chord is as good as the arc.
-            [
-                pa[0] + t * (pb[0] - pa[0]),
-                pa[1] + t * (pb[1] - pa[1]),
-                pa[2] + t * (pb[2] - pa[2]),
-            ]
+            let (s, c) = (t * wn.atan2(d)).sin_cos();
+            SpherePoint::from_direction(std::array::from_fn(|i| c * pa[i] + s * w[i] / wn))
+        } else if d > 0.0 {
+            // (Nearly) the same point: the chord is as good as the arc.
+            SpherePoint::from_direction(std::array::from_fn(|i| pa[i] + t * (pb[i] - pa[i])))
         } else {
-            // Antipodal: every great circle is shortest; take the meridian through a.
-            let e = Self::meridian(a);
+            // Antipodal: every great circle is shortest; take a fixed one.
+            let e = orthogonal(pa);
             let (s, c) = (t * PI).sin_cos();
-            [
-                c * pa[0] + s * e[0],
-                c * pa[1] + s * e[1],
-                c * pa[2] + s * e[2],
-            ]
-        };
-        from_direction(p)
+            SpherePoint::from_direction(std::array::from_fn(|i| c * pa[i] + s * e[i]))
+        }
     }
 
-    fn sample_uniform(&self, rng: &mut PlannerRng) -> Point2 {
+    fn sample_uniform(&self, rng: &mut PlannerRng) -> SpherePoint {
         // Archimedes: the height cos φ of a uniform point is uniform in [-1, 1].
         let theta = rng.random_range(-PI..PI);
         let phi = (1.0 - 2.0 * rng.random::<f64>()).acos();
-        [theta, phi]
+        SpherePoint::from_angles(theta, phi)
     }
 
-    fn sample_near(&self, near: &Point2, distance: f64, rng: &mut PlannerRng) -> Point2 {
+    fn sample_near(&self, near: &SpherePoint, distance: f64, rng: &mut PlannerRng) -> SpherePoint {
         // Uniform in the spherical cap of angular radius α around `near`: 1 - cos β is
         // uniform in [0, 1 - cos α], i.e. sin(β/2) = √U sin(α/2).
         let alpha = (distance / self.radius).clamp(0.0, PI);
         let beta = 2.0 * (rng.random::<f64>().sqrt() * (0.5 * alpha).sin()).asin();
         let psi = rng.random_range(0.0..TAU);
-        let n = Self::direction(near);
-        let e1 = Self::meridian(near);
-        let e2 = [-near[0].sin(), near[0].cos(), 0.0];
+        let n = near.0;
+        let e1 = orthogonal(n);
+        let e2 = cross(n, e1);
         let (sb, cb) = beta.sin_cos();
         let (sp, cp) = psi.sin_cos();
-        let p: [f64; 3] = std::array::from_fn(|i| cb * n[i] + sb * (cp * e1[i] + sp * e2[i]));
-        from_direction(p)
+        SpherePoint::from_direction(std::array::from_fn(|i| {
+            cb * n[i] + sb * (cp * e1[i] + sp * e2[i])
+        }))
     }
 
     fn maximum_extent(&self) -> f64 {
@@ -177,34 +204,28 @@ impl StateSpace for Sphere {
         4.0 * PI * self.radius * self.radius
     }
 
-    fn enforce_bounds(&self, s: &mut Point2) {
-        let mut theta = s[0];
-        let mut phi = s[1];
-        if !(0.0..=PI).contains(&phi) {
-            // Going over a pole continues down the opposite meridian.
-            phi = phi.rem_euclid(TAU);
-            if phi > PI {
-                phi = TAU - phi;
-                theta += PI;
-            }
+    fn enforce_bounds(&self, s: &mut SpherePoint) {
+        // Renormalize only when needed, so that in-bounds states stay bit-identical.
+        if !self.satisfies_bounds(s) {
+            *s = SpherePoint::from_direction(s.0);
         }
-        *s = [wrap_pi(theta), phi];
     }
 
-    fn satisfies_bounds(&self, s: &Point2) -> bool {
-        (-PI..PI).contains(&s[0]) && (0.0..=PI).contains(&s[1])
+    fn satisfies_bounds(&self, s: &SpherePoint) -> bool {
+        (norm(s.0) - 1.0).abs() < 1e-9
     }
 
-    fn embed(&self, s: &Point2) -> [f64; 3] {
-        Self::direction(s).map(|c| self.radius * c)
+    fn embed(&self, s: &SpherePoint) -> [f64; 3] {
+        s.0.map(|c| self.radius * c)
     }
 
-    fn coordinates(&self, s: &Point2) -> Vec<f64> {
-        s.to_vec()
+    fn coordinates(&self, s: &SpherePoint) -> Vec<f64> {
+        s.angles().to_vec()
     }
 
-    fn state_from_coordinates(&self, c: &[f64]) -> Result<Point2> {
-        point2_from(self.kind(), c)
+    fn state_from_coordinates(&self, c: &[f64]) -> Result<SpherePoint> {
+        let [theta, phi] = point2_from(self.kind(), c)?;
+        Ok(SpherePoint::from_angles(theta, phi))
     }
 }
 
@@ -214,7 +235,7 @@ impl Parametrization for Sphere {
     }
 
     fn point(&self, u: f64, v: f64) -> [f64; 3] {
-        self.embed(&[u, v])
+        self.embed(&SpherePoint::from_angles(u, v))
     }
 
     fn area_element(&self, _u: f64, v: f64) -> f64 {
@@ -227,13 +248,17 @@ mod tests {
     use super::*;
     use crate::space::surface::AreaSampler;
 
+    fn at(theta: f64, phi: f64) -> SpherePoint {
+        SpherePoint::from_angles(theta, phi)
+    }
+
     #[test]
     fn paper_start_converts_both_ways() {
         let s = Sphere::paper();
-        let [theta, phi] = s.project([0.5, 0.7, -0.5]);
+        let [theta, phi] = s.project([0.5, 0.7, -0.5]).angles();
         assert!((theta - 0.950_546_840_812_075_1).abs() < 1e-12, "{theta}");
         assert!((phi - 2.097_306_136_766_966).abs() < 1e-12, "{phi}");
-        let p = s.embed(&[theta, phi]);
+        let p = s.embed(&at(theta, phi));
         let n = (0.99f64).sqrt();
         for (a, b) in p.iter().zip([0.5, 0.7, -0.5]) {
             assert!((a - b / n).abs() < 1e-12);
@@ -243,27 +268,27 @@ mod tests {
     #[test]
     fn poles_and_antipodes() {
         let s = Sphere::new(2.0).unwrap();
-        let north = [0.3, 0.0];
-        let south = [-2.0, PI];
+        let north = at(0.3, 0.0);
+        let south = at(-2.0, PI);
         assert!((s.distance(&north, &south) - 2.0 * PI).abs() < 1e-12);
         let m = s.interpolate(&north, &south, 0.5);
         assert!((s.distance(&north, &m) - PI).abs() < 1e-12);
-        let a = [1.0, 1.0];
-        let b = [1.0 - PI, PI - 1.0];
+        let a = at(1.0, 1.0);
+        let b = at(1.0 - PI, PI - 1.0);
         assert!((s.distance(&a, &b) - 2.0 * PI).abs() < 1e-9);
         let q = s.interpolate(&a, &b, 0.25);
         assert!((s.distance(&a, &q) - 0.5 * PI).abs() < 1e-9);
     }
 
     #[test]
-    fn enforce_bounds_crosses_poles() {
+    fn coordinates_cross_poles() {
         let s = Sphere::paper();
-        let mut x = [0.5, -0.25];
-        s.enforce_bounds(&mut x);
-        assert!((x[0] - (0.5 - PI)).abs() < 1e-15 && (x[1] - 0.25).abs() < 1e-15);
-        let mut y = [3.0, PI + 0.5];
-        s.enforce_bounds(&mut y);
-        assert!((y[0] - (3.0 - PI)).abs() < 1e-15 && (y[1] - (PI - 0.5)).abs() < 1e-15);
+        let x = s.state_from_coordinates(&[0.5, -0.25]).unwrap();
+        let [theta, phi] = x.angles();
+        assert!((theta - (0.5 - PI)).abs() < 1e-12 && (phi - 0.25).abs() < 1e-12);
+        let y = s.state_from_coordinates(&[3.0, PI + 0.5]).unwrap();
+        let [theta, phi] = y.angles();
+        assert!((theta - (3.0 - PI)).abs() < 1e-12 && (phi - (PI - 0.5)).abs() < 1e-12);
     }
 
     #[test]

@@ -1,0 +1,171 @@
+//! [`World`]: static obstacles with a broad phase, and the two queries the planner asks of
+//! them (does a shape at a pose hit anything; does a shape moving along a segment).
+
+use super::broad_phase::{BroadPhase, BroadPhaseKind};
+use super::shape::{Placed, place};
+use super::PlacedShape;
+use crate::error::Result;
+use parry3d::bounding_volume::Aabb;
+use parry3d::math::Pose;
+use parry3d::query::{self, DefaultQueryDispatcher, NonlinearRigidMotion, QueryDispatcher};
+use parry3d::shape::Shape;
+use std::path::Path;
+
+/// The obstacles of a rigid-body problem, each a parry shape at a pose, behind a
+/// bounding-volume hierarchy.
+///
+/// ```
+/// use pathmodes::collision::{PlacedShape, PoseSpec, ShapeSpec, World};
+/// use parry3d::math::Pose;
+/// use parry3d::shape::Ball;
+/// let wall = PlacedShape::new(
+///     ShapeSpec::Box { half_extents: [0.1, 2.0, 2.0] },
+///     PoseSpec { xyz: [5.0, 0.0, 0.0], ..Default::default() },
+/// )
+/// .named("wall");
+/// let world = World::from_specs(&[wall], std::path::Path::new(".")).unwrap();
+/// let ball = Ball::new(0.5);
+/// assert_eq!(world.first_hit(&ball, &Pose::translation(4.6, 0.0, 0.0)), Some(0));
+/// assert_eq!(world.first_hit(&ball, &Pose::translation(4.0, 0.0, 0.0)), None);
+/// assert_eq!(world.describe(0), "obstacle 0 \"wall\" (box)");
+/// ```
+pub struct World {
+    obstacles: Vec<Placed>,
+    broad_phase: BroadPhase,
+    notes: Vec<String>,
+}
+
+impl std::fmt::Debug for World {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("World")
+            .field("obstacles", &self.obstacles)
+            .finish_non_exhaustive()
+    }
+}
+
+impl World {
+    /// A world with no obstacles.
+    pub fn empty() -> Self {
+        Self::from_placed(Vec::new(), Vec::new(), BroadPhaseKind::default())
+    }
+
+    /// The world of `specs`; mesh files are resolved against `base_dir`. Obstacles
+    /// without a name are called `"obstacle <index>"`.
+    pub fn from_specs(specs: &[PlacedShape], base_dir: &Path) -> Result<Self> {
+        Self::from_specs_with(specs, base_dir, BroadPhaseKind::default())
+    }
+
+    /// [`World::from_specs`] with a chosen broad phase.
+    pub fn from_specs_with(
+        specs: &[PlacedShape],
+        base_dir: &Path,
+        kind: BroadPhaseKind,
+    ) -> Result<Self> {
+        let mut obstacles = Vec::with_capacity(specs.len());
+        let mut notes = Vec::new();
+        for (i, spec) in specs.iter().enumerate() {
+            let (placed, note) = place(spec, &format!("obstacle {i}"), base_dir)?;
+            notes.extend(note);
+            obstacles.push(placed);
+        }
+        Ok(Self::from_placed(obstacles, notes, kind))
+    }
+
+    fn from_placed(obstacles: Vec<Placed>, notes: Vec<String>, kind: BroadPhaseKind) -> Self {
+        let shapes: Vec<_> = obstacles
+            .iter()
+            .map(|o| (o.shape.clone(), o.pose))
+            .collect();
+        let aabbs: Vec<Aabb> = obstacles
+            .iter()
+            .map(|o| o.shape.compute_aabb(&o.pose))
+            .collect();
+        let broad_phase = BroadPhase::build(kind, &shapes, &aabbs);
+        Self {
+            obstacles,
+            broad_phase,
+            notes,
+        }
+    }
+
+    /// The obstacles, in the order given.
+    pub fn obstacles(&self) -> &[Placed] {
+        &self.obstacles
+    }
+
+    /// Number of obstacles.
+    pub fn len(&self) -> usize {
+        self.obstacles.len()
+    }
+
+    /// Whether there are no obstacles.
+    pub fn is_empty(&self) -> bool {
+        self.obstacles.is_empty()
+    }
+
+    /// Warnings from building (e.g. quaternions that were normalized).
+    pub fn notes(&self) -> &[String] {
+        &self.notes
+    }
+
+    /// `obstacle <index> "<name>" (<kind>)`, or `obstacle <index> (<kind>)` when the
+    /// name is the default one.
+    pub fn describe(&self, index: usize) -> String {
+        match self.obstacles.get(index) {
+            None => format!("obstacle {index}"),
+            Some(o) if o.name == format!("obstacle {index}") => {
+                format!("obstacle {index} ({})", o.kind)
+            }
+            Some(o) => format!("obstacle {index} {:?} ({})", o.name, o.kind),
+        }
+    }
+
+    /// The index of an obstacle that `shape` at `pose` touches or overlaps (the first
+    /// the broad phase finds), if any.
+    pub fn first_hit(&self, shape: &dyn Shape, pose: &Pose) -> Option<usize> {
+        let aabb = shape.compute_aabb(pose);
+        self.first_hit_in(shape, pose, &aabb)
+    }
+
+    /// [`World::first_hit`] with the shape's box at `pose` already known.
+    #[inline]
+    pub(crate) fn first_hit_in(&self, shape: &dyn Shape, pose: &Pose, aabb: &Aabb) -> Option<usize> {
+        let mut found = None;
+        self.broad_phase.any(aabb, |i| {
+            let o = &self.obstacles[i];
+            let pos12 = pose.inv_mul(&o.pose);
+            // An unsupported pair counts as a hit: never call a state free unchecked.
+            let hit = DefaultQueryDispatcher
+                .intersection_test(&pos12, shape, &*o.shape)
+                .map_or(true, |r| r.intersecting);
+            if hit {
+                found = Some(i);
+            }
+            hit
+        });
+        found
+    }
+
+    /// The index of an obstacle that `shape` touches while moving along `motion` over
+    /// times `[0, 1]`, if any; `swept` must hold every placement of the shape along the
+    /// motion (see [`BodyMotion::swept_aabb`](super::sweep::BodyMotion::swept_aabb)).
+    pub fn first_sweep_hit(
+        &self,
+        shape: &dyn Shape,
+        motion: &NonlinearRigidMotion,
+        swept: &Aabb,
+    ) -> Option<usize> {
+        let mut found = None;
+        self.broad_phase.any(swept, |i| {
+            let o = &self.obstacles[i];
+            let still = NonlinearRigidMotion::constant_position(o.pose);
+            let hit = query::cast_shapes_nonlinear(motion, shape, &still, &*o.shape, 0.0, 1.0, true)
+                .map_or(true, |h| h.is_some());
+            if hit {
+                found = Some(i);
+            }
+            hit
+        });
+        found
+    }
+}
