@@ -13,7 +13,7 @@ use super::rotation;
 use parry3d::bounding_volume::{Aabb, BoundingVolume};
 use parry3d::math::{Pose, Vector};
 use parry3d::query::NonlinearRigidMotion;
-use parry3d::shape::Shape;
+use parry3d::shape::{Shape, SupportMap};
 
 /// The motion of a body from pose `a` (at time 0) to pose `b` (at time 1).
 ///
@@ -68,6 +68,21 @@ impl BodyMotion {
         NonlinearRigidMotion::new(self.start * local, center, self.linvel, self.angvel)
     }
 
+    /// A convex shape (in world coordinates) holding every placement of the convex
+    /// `shape` (framed at `local` in the body, no farther than `reach` from the body
+    /// origin) along the motion: the convex hull of its two end placements, grown by the
+    /// same `reach · θ² / 8` as [`BodyMotion::swept_aabb`]. Each point of the moving shape
+    /// is on the segment between its end positions, give or take that much.
+    pub fn swept_hull<'a>(&self, shape: &'a dyn SupportMap, local: &Pose, reach: f32) -> SweptHull<'a> {
+        let theta = self.angle as f32;
+        SweptHull {
+            shape,
+            a: self.start * local,
+            b: self.end * local,
+            radius: reach * theta * theta / 8.0 + 1e-5 * (1.0 + reach + self.linvel.length()),
+        }
+    }
+
     /// A box holding every placement of `shape` (framed at `local` in the body, and no
     /// farther than `reach` from the body origin) along the motion.
     ///
@@ -82,5 +97,23 @@ impl BodyMotion {
         // f32 rounding between our end pose and parry's integrated one.
         let slack = 1e-5 * (1.0 + reach + self.linvel.length());
         a.merged(&b).loosened(stray + slack)
+    }
+}
+
+/// The convex hull of a convex shape at two poses, grown by a radius: a support map in
+/// world coordinates (see [`BodyMotion::swept_hull`]).
+pub struct SweptHull<'a> {
+    shape: &'a dyn SupportMap,
+    a: Pose,
+    b: Pose,
+    radius: f32,
+}
+
+impl SupportMap for SweptHull<'_> {
+    fn local_support_point(&self, dir: Vector) -> Vector {
+        let pa = self.a * self.shape.local_support_point(self.a.rotation.inverse() * dir);
+        let pb = self.b * self.shape.local_support_point(self.b.rotation.inverse() * dir);
+        let p = if pa.dot(dir) >= pb.dot(dir) { pa } else { pb };
+        p + dir.normalize_or_zero() * self.radius
     }
 }

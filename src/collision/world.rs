@@ -8,7 +8,8 @@ use crate::error::Result;
 use parry3d::bounding_volume::Aabb;
 use parry3d::math::Pose;
 use parry3d::query::{self, DefaultQueryDispatcher, NonlinearRigidMotion, QueryDispatcher};
-use parry3d::shape::Shape;
+use parry3d::query::details::intersection_test_support_map_support_map;
+use parry3d::shape::{Shape, SupportMap};
 use std::path::Path;
 
 /// The obstacles of a rigid-body problem, each a parry shape at a pose, behind a
@@ -149,15 +150,31 @@ impl World {
     /// The index of an obstacle that `shape` touches while moving along `motion` over
     /// times `[0, 1]`, if any; `swept` must hold every placement of the shape along the
     /// motion (see [`BodyMotion::swept_aabb`](super::sweep::BodyMotion::swept_aabb)).
+    ///
+    /// `hull`, when given, must likewise hold the whole sweep (see
+    /// [`BodyMotion::swept_hull`](super::sweep::BodyMotion::swept_hull)): a convex
+    /// obstacle it misses is passed without the (much dearer) nonlinear cast, and when
+    /// `exact` says the hull is the sweep itself (a pure translation), a convex obstacle
+    /// it hits is a hit.
     pub fn first_sweep_hit(
         &self,
         shape: &dyn Shape,
         motion: &NonlinearRigidMotion,
         swept: &Aabb,
+        hull: Option<(&dyn SupportMap, bool)>,
     ) -> Option<usize> {
         let mut found = None;
         self.broad_phase.any(swept, |i| {
             let o = &self.obstacles[i];
+            if let (Some((hull, exact)), Some(convex)) = (hull, o.shape.as_support_map()) {
+                let touches = intersection_test_support_map_support_map(&o.pose, hull, convex);
+                if !touches || exact {
+                    if touches {
+                        found = Some(i);
+                    }
+                    return touches;
+                }
+            }
             let still = NonlinearRigidMotion::constant_position(o.pose);
             let hit = query::cast_shapes_nonlinear(motion, shape, &still, &*o.shape, 0.0, 1.0, true)
                 .map_or(true, |h| h.is_some());

@@ -66,11 +66,20 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
         let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x5eed_0f_da7a_ba5e);
         let mut iterations = 0u64;
+        let mut swept = false;
         let termination = loop {
             if let Some(t) = self.stop_condition(started, iterations) {
                 break t;
             }
             let roadmap_done = roadmap.converged();
+            if roadmap_done && !swept {
+                swept = true;
+                if params.final_sweep {
+                    for path in roadmap.sweep(problem) {
+                        database.propose(problem, &*self.optimizer, path);
+                    }
+                }
+            }
             if roadmap_done && database.all_converged() {
                 break Termination::Converged;
             }

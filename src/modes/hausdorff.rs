@@ -41,7 +41,9 @@ pub fn directed_hausdorff<S: StateSpace>(
     cutoff: f64,
 ) -> f64 {
     let mut worst = 0.0f64;
-    for p in a {
+    // Visit the points of `a` in bisection order: paths with shared end points diverge in
+    // the middle, so the cutoff is usually reached after a few points.
+    for p in BisectionOrder::new(a.len()).map(|i| &a[i]) {
         let mut best = f64::INFINITY;
         for q in b {
             let d = space.distance(p, q);
@@ -58,6 +60,43 @@ pub fn directed_hausdorff<S: StateSpace>(
         }
     }
     worst
+}
+
+/// Indices `0..n` with the middle first, then the quarter points, and so on.
+struct BisectionOrder {
+    queue: std::collections::VecDeque<(usize, usize)>,
+    ends: [Option<usize>; 2],
+}
+
+impl BisectionOrder {
+    fn new(n: usize) -> Self {
+        let mut queue = std::collections::VecDeque::new();
+        if n > 2 {
+            queue.push_back((0, n - 1));
+        }
+        let ends = match n {
+            0 => [None, None],
+            1 => [Some(0), None],
+            _ => [Some(0), Some(n - 1)],
+        };
+        Self { queue, ends }
+    }
+}
+
+impl Iterator for BisectionOrder {
+    type Item = usize;
+
+    fn next(&mut self) -> Option<usize> {
+        while let Some((lo, hi)) = self.queue.pop_front() {
+            if hi - lo >= 2 {
+                let mid = (lo + hi) / 2;
+                self.queue.push_back((lo, mid));
+                self.queue.push_back((mid, hi));
+                return Some(mid);
+            }
+        }
+        self.ends.iter_mut().find_map(Option::take)
+    }
 }
 
 /// Hausdorff distance of the chosen kind between two densified paths, exact below
@@ -90,6 +129,20 @@ pub fn hausdorff<S: StateSpace>(
         Equivalence::MinDirected => {
             let ab = directed_hausdorff(space, a, b, f64::INFINITY);
             ab.min(directed_hausdorff(space, b, a, ab))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::BisectionOrder;
+
+    #[test]
+    fn bisection_order_visits_every_index_once() {
+        for n in 0..40 {
+            let mut seen: Vec<usize> = BisectionOrder::new(n).collect();
+            seen.sort_unstable();
+            assert_eq!(seen, (0..n).collect::<Vec<_>>(), "n = {n}");
         }
     }
 }

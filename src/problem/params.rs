@@ -33,6 +33,10 @@ pub struct PlannerParams {
     pub epsilon_e: f64,
     /// N_E: a mode has converged after this many consecutive iterations without change.
     pub n_e: u32,
+    /// When the roadmap has converged, propose the path through every roadmap vertex once
+    /// more (an extension of the paper: it makes the modes found independent of the order
+    /// in which the roadmap grew).
+    pub final_sweep: bool,
     /// How paths are compared for equivalence (symmetric Hausdorff by default).
     pub equivalence: Equivalence,
     /// Wall-clock limit in seconds (none when absent).
@@ -56,6 +60,7 @@ impl Default for PlannerParams {
             epsilon: 0.3,
             epsilon_e: 0.01,
             n_e: 10,
+            final_sweep: true,
             equivalence: Equivalence::Symmetric,
             time_limit: Some(30.0),
             max_iterations: None,

@@ -294,6 +294,20 @@ impl<S: StateSpace> SparseRoadmap<S> {
         .map(|(_, nodes)| nodes)
     }
 
+    /// The paper's proposal for every vertex of the current roadmap: `A*(start → v) +
+    /// A*(v → goal)` for each `v` connected to both, skipping vertex sequences proposed
+    /// before. Run once when the roadmap has converged, it makes the set of proposals a
+    /// function of the final roadmap rather than of the order in which edges arrived, so
+    /// that every class realized through some vertex is proposed in every run.
+    pub fn sweep(&mut self, problem: &Problem<S>) -> Vec<Path<S>> {
+        let mut proposals = Vec::new();
+        let vertices: Vec<NodeIndex> = self.graph.node_indices().collect();
+        for v in vertices {
+            self.propose(problem, v, &mut proposals);
+        }
+        proposals
+    }
+
     /// Propose start → `via` → goal when `via` is connected to both.
     fn propose(&mut self, problem: &Problem<S>, via: NodeIndex, proposals: &mut Vec<Path<S>>) {
         let (s, g, v) = (self.start.index(), self.goal.index(), via.index());

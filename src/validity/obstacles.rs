@@ -30,6 +30,8 @@ pub struct Circle {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polygon {
     vertices: Vec<[f64; 2]>,
+    /// Axis-aligned bounding box `[[x_min, x_max], [y_min, y_max]]`, for a quick reject.
+    aabb: [[f64; 2]; 2],
 }
 
 impl Polygon {
@@ -80,7 +82,20 @@ impl Polygon {
                 }
             }
         }
-        Ok(Self { vertices })
+        let mut aabb = [[f64::INFINITY, f64::NEG_INFINITY]; 2];
+        for v in &vertices {
+            for k in 0..2 {
+                aabb[k][0] = aabb[k][0].min(v[k]);
+                aabb[k][1] = aabb[k][1].max(v[k]);
+            }
+        }
+        Ok(Self { vertices, aabb })
+    }
+
+    /// Whether `p` is farther than `margin` from the bounding box (then it is free).
+    fn far_from(&self, p: [f64; 2], margin: f64) -> bool {
+        let [[x0, x1], [y0, y1]] = self.aabb;
+        p[0] < x0 - margin || p[0] > x1 + margin || p[1] < y0 - margin || p[1] > y1 + margin
     }
 
     /// The vertices, counter-clockwise.
@@ -144,7 +159,8 @@ pub(crate) fn point_segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f
     } else {
         0.0
     };
-    (p[0] - a[0] - t * ab[0]).hypot(p[1] - a[1] - t * ab[1])
+    let (dx, dy) = (p[0] - a[0] - t * ab[0], p[1] - a[1] - t * ab[1]);
+    (dx * dx + dy * dy).sqrt()
 }
 
 /// Circles and polygons on the plane, and a disc robot of radius `robot_radius`.
@@ -174,7 +190,9 @@ impl PlaneObstacles {
     fn first_hit(&self, p: &Point2) -> Option<String> {
         let r = self.robot_radius;
         for (i, c) in self.circles.iter().enumerate() {
-            if (p[0] - c.center[0]).hypot(p[1] - c.center[1]) <= c.radius + r {
+            let (dx, dy) = (p[0] - c.center[0], p[1] - c.center[1]);
+            let reach = c.radius + r;
+            if dx * dx + dy * dy <= reach * reach {
                 return Some(format!(
                     "obstacle {i} (circle at {:?}, radius {})",
                     c.center, c.radius
@@ -182,6 +200,9 @@ impl PlaneObstacles {
             }
         }
         for (i, poly) in self.polygons.iter().enumerate() {
+            if poly.far_from(*p, r) {
+                continue;
+            }
             if poly.contains(*p) || poly.distance_to_boundary(*p) <= r {
                 return Some(format!(
                     "obstacle {} (polygon {:?})",

@@ -54,7 +54,9 @@ impl StateSpace for Plane {
     }
 
     fn distance(&self, a: &Point2, b: &Point2) -> f64 {
-        (a[0] - b[0]).hypot(a[1] - b[1])
+        // Not `hypot`: libm's is exact but ~10× slower, and distances are the hot path.
+        let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+        (dx * dx + dy * dy).sqrt()
     }
 
     fn interpolate(&self, a: &Point2, b: &Point2, t: f64) -> Point2 {
