@@ -24,8 +24,10 @@ use std::sync::Arc;
 
 const STATES: usize = 4096;
 const SEGMENTS: usize = 512;
-const KINDS: [(BroadPhaseKind, &str); 2] =
-    [(BroadPhaseKind::Parry, "parry"), (BroadPhaseKind::Rapier, "rapier")];
+const KINDS: [(BroadPhaseKind, &str); 2] = [
+    (BroadPhaseKind::Parry, "parry"),
+    (BroadPhaseKind::Rapier, "rapier"),
+];
 
 fn box_spec(half_extents: [f64; 3], pose: PoseSpec) -> PlacedShape {
     PlacedShape::new(ShapeSpec::Box { half_extents }, pose)
@@ -38,7 +40,14 @@ fn hundred_boxes(rng: &mut PlannerRng) -> Vec<PlacedShape> {
             let h = [0, 1, 2].map(|_| rng.random_range(0.1..0.6));
             let xyz = [0, 1, 2].map(|_| rng.random_range(0.0..10.0));
             let rpy = [0, 1, 2].map(|_| rng.random_range(-3.0..3.0));
-            box_spec(h, PoseSpec { xyz, rpy: Some(rpy), quat_xyzw: None })
+            box_spec(
+                h,
+                PoseSpec {
+                    xyz,
+                    rpy: Some(rpy),
+                    quat_xyzw: None,
+                },
+            )
         })
         .collect()
 }
@@ -51,13 +60,21 @@ fn mesh_file() -> (PathBuf, [f64; 3]) {
     if real.exists() {
         return (real, [1.5; 3]);
     }
-    eprintln!("collision bench: {} missing; using a generated hull", real.display());
+    eprintln!(
+        "collision bench: {} missing; using a generated hull",
+        real.display()
+    );
     let mut rng = PlannerRng::seed_from_u64(5);
     let mut obj = String::new();
     for _ in 0..200 {
         let (u, v): (f64, f64) = (rng.random_range(0.0..6.283), rng.random_range(-1.0..1.0));
         let r = (1.0 - v * v).sqrt();
-        obj += &format!("v {} {} {}\n", 0.3 * r * u.cos(), 0.15 * r * u.sin(), 0.1 * v);
+        obj += &format!(
+            "v {} {} {}\n",
+            0.3 * r * u.cos(),
+            0.15 * r * u.sin(),
+            0.1 * v
+        );
     }
     obj += "f 1 2 3\n";
     let path = std::env::temp_dir().join("pathmodes-bench-hull.obj");
@@ -67,7 +84,9 @@ fn mesh_file() -> (PathBuf, [f64; 3]) {
 
 fn states(space: &Se3, seed: u64) -> Vec<Se3State> {
     let mut rng = PlannerRng::seed_from_u64(seed);
-    (0..STATES).map(|_| space.sample_uniform(&mut rng)).collect()
+    (0..STATES)
+        .map(|_| space.sample_uniform(&mut rng))
+        .collect()
 }
 
 fn bench_states(c: &mut Criterion) {
@@ -81,7 +100,10 @@ fn bench_states(c: &mut Criterion) {
     let hull_body = Body::from_specs(&[hull], here).expect("hull body");
     let mut group = c.benchmark_group("state");
     group.throughput(Throughput::Elements(STATES as u64));
-    for (name, body) in [("box_body_100_boxes", box_body), ("convex_mesh_body_100_boxes", hull_body)] {
+    for (name, body) in [
+        ("box_body_100_boxes", box_body),
+        ("convex_mesh_body_100_boxes", hull_body),
+    ] {
         let body = Arc::new(body);
         let space = Se3::new([[0.0, 10.0]; 3], body.reach()).expect("space");
         let samples = states(&space, 2);
@@ -110,7 +132,10 @@ fn window_wall() -> Vec<PlacedShape> {
         let half = (pitch - window) / 2.0;
         wall.push(box_spec(
             [t, half, size / 2.0],
-            PoseSpec { xyz: [5.0, y, size / 2.0], ..Default::default() },
+            PoseSpec {
+                xyz: [5.0, y, size / 2.0],
+                ..Default::default()
+            },
         ));
     }
     // Horizontal bands between windows (z), full width.
@@ -119,7 +144,10 @@ fn window_wall() -> Vec<PlacedShape> {
         let half = (pitch - window) / 2.0;
         wall.push(box_spec(
             [t, size / 2.0, half],
-            PoseSpec { xyz: [5.0, size / 2.0, z], ..Default::default() },
+            PoseSpec {
+                xyz: [5.0, size / 2.0, z],
+                ..Default::default()
+            },
         ));
     }
     wall
@@ -146,7 +174,11 @@ fn bench_motion(c: &mut Criterion) {
     // "windows": crossing near a window centre, turned at most 0.5 rad from upright.
     let pitch = 10.0 / 3.0;
     let upright = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-    let mut sets = [("near", Vec::new()), ("crossing", Vec::new()), ("windows", Vec::new())];
+    let mut sets = [
+        ("near", Vec::new()),
+        ("crossing", Vec::new()),
+        ("windows", Vec::new()),
+    ];
     for (set, segments) in sets.iter_mut() {
         while segments.len() < SEGMENTS {
             let mut a = space.sample_uniform(&mut rng);
@@ -154,11 +186,14 @@ fn bench_motion(c: &mut Criterion) {
                 "near" => a[0] = rng.random_range(3.5..6.5),
                 "crossing" => a[0] = rng.random_range(4.0..4.6),
                 _ => {
-                    let turned = space.sample_near(&upright, 0.5 * space.rotation_weight(), &mut rng);
+                    let turned =
+                        space.sample_near(&upright, 0.5 * space.rotation_weight(), &mut rng);
                     a[3..].copy_from_slice(&turned[3..]);
                     a[0] = rng.random_range(4.0..4.6);
-                    a[1] = pitch * (rng.random_range(0..3) as f64 + 0.5) + rng.random_range(-0.3..0.3);
-                    a[2] = pitch * (rng.random_range(0..3) as f64 + 0.5) + rng.random_range(-0.3..0.3);
+                    a[1] =
+                        pitch * (rng.random_range(0..3) as f64 + 0.5) + rng.random_range(-0.3..0.3);
+                    a[2] =
+                        pitch * (rng.random_range(0..3) as f64 + 0.5) + rng.random_range(-0.3..0.3);
                 }
             }
             if !probe.is_valid(&a) {
@@ -193,7 +228,8 @@ fn bench_motion(c: &mut Criterion) {
                  {missed} collisions only the continuous check saw; resolution {resolution:.4}, Δ {delta:.3}",
                 free[0], free[1]
             );
-            let id = |check: &str| BenchmarkId::new(format!("window_wall_{set}/{check}"), kind_name);
+            let id =
+                |check: &str| BenchmarkId::new(format!("window_wall_{set}/{check}"), kind_name);
             group.bench_function(id("discrete"), |bench| {
                 bench.iter(|| {
                     segments

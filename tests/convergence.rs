@@ -11,7 +11,14 @@ use pathmodes::{Estimator, with_problem};
 #[test]
 fn converged_modes_stay_put_under_50_more_iterations() {
     let mut checked = 0;
-    for name in ["sphere", "torus", "mobius", "klein", "plane-maze", "plane-two-discs"] {
+    for name in [
+        "sphere",
+        "torus",
+        "mobius",
+        "klein",
+        "plane-maze",
+        "plane-two-discs",
+    ] {
         let file = common::root().join(format!("worlds/{name}.toml"));
         let problem = load_problem(&file).unwrap().problem;
         with_problem!(&problem, p => {

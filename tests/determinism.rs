@@ -12,7 +12,11 @@ fn modes_json(threads: &str, file: &str, out: &std::path::Path) -> serde_json::V
         .current_dir(common::root())
         .output()
         .expect("pathmodes runs");
-    assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap();
     v["modes"].clone()
@@ -25,7 +29,10 @@ fn same_seed_same_modes_at_one_and_two_threads() {
     for file in ["worlds/torus.toml", "worlds/plane-maze.toml"] {
         let one = modes_json("1", file, &dir.join("one.json"));
         let two = modes_json("2", file, &dir.join("two.json"));
-        assert!(one.as_array().is_some_and(|m| !m.is_empty()), "{file}: no modes");
+        assert!(
+            one.as_array().is_some_and(|m| !m.is_empty()),
+            "{file}: no modes"
+        );
         assert_eq!(one, two, "{file}: modes differ between 1 and 2 threads");
     }
     let _ = std::fs::remove_dir_all(&dir);

@@ -217,7 +217,15 @@ fn every_pass_keeps_the_path_valid_its_ends_and_never_costs_more() {
                 smooth(&p, q, 2, 6, f64::INFINITY);
             });
             step("perturb", &mut |q| {
-                perturb(&p, q, &mut PlannerRng::seed_from_u64(round), 30, 0.3, 0.003, f64::INFINITY);
+                perturb(
+                    &p,
+                    q,
+                    &mut PlannerRng::seed_from_u64(round),
+                    30,
+                    0.3,
+                    0.003,
+                    f64::INFINITY,
+                );
             });
             step("shortcut", &mut |q| {
                 shortcut(
@@ -226,7 +234,8 @@ fn every_pass_keeps_the_path_valid_its_ends_and_never_costs_more() {
                     &mut PlannerRng::seed_from_u64(!round),
                     10,
                     0.5,
-                    0.005, f64::INFINITY,
+                    0.005,
+                    f64::INFINITY,
                 );
             });
             step("collapse", &mut |q| {

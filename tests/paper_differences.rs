@@ -25,7 +25,10 @@ fn sphere_paths_around_the_minus_x_hole_slide_to_the_plus_x_hole() {
         for k in 0..=20 {
             let psi = -0.62 + (end + 0.62) * k as f64 / 20.0;
             let a = 0.75f64; // angular distance from the −x pole, outside the hole
-            path.push(p.space.project([-a.cos(), a.sin() * psi.cos(), a.sin() * psi.sin()]));
+            path.push(
+                p.space
+                    .project([-a.cos(), a.sin() * psi.cos(), a.sin() * psi.sin()]),
+            );
         }
         path.push(p.goal);
         assert!(p.check_path(&path));
@@ -42,7 +45,10 @@ fn sphere_paths_around_the_minus_x_hole_slide_to_the_plus_x_hole() {
             assert!(next <= cost + 1e-12);
             cost = next;
         }
-        assert!(!wraps_minus_x(&path), "still wraps the −x hole at cost {cost}");
+        assert!(
+            !wraps_minus_x(&path),
+            "still wraps the −x hole at cost {cost}"
+        );
         let touches_plus_x = path
             .iter()
             .any(|s| near(p.space.embed(s), [1.0, 0.0, 0.0]) < 0.57);

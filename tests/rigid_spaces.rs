@@ -30,7 +30,11 @@ fn se2_angles_wrap_around() {
     let se2 = Se2::new([[0.0, 10.0], [0.0, 10.0]], 0.0, 2.0).unwrap();
     let pairs = vec![
         (vec![1.0, 1.0, 0.5], vec![1.0, 1.0, 0.5 + TAU], 0.0),
-        (vec![1.0, 1.0, PI - 0.1], vec![1.0, 1.0, -PI + 0.1], 2.0 * 0.2),
+        (
+            vec![1.0, 1.0, PI - 0.1],
+            vec![1.0, 1.0, -PI + 0.1],
+            2.0 * 0.2,
+        ),
         (vec![1.0, 1.0, 0.0], vec![4.0, 5.0, -7.0 * TAU], 5.0),
         (vec![1.0, 1.0, PI], vec![1.0, 1.0, -PI], 0.0),
     ];
@@ -84,7 +88,10 @@ fn se3_orientations_are_uniform() {
     let cdf = |x: f64| (x - x.sin()) / PI;
     let mut chi2 = 0.0;
     for (k, &c) in counts.iter().enumerate() {
-        let (lo, hi) = (PI * k as f64 / BINS as f64, PI * (k + 1) as f64 / BINS as f64);
+        let (lo, hi) = (
+            PI * k as f64 / BINS as f64,
+            PI * (k + 1) as f64 / BINS as f64,
+        );
         let expected = N as f64 * (cdf(hi) - cdf(lo));
         chi2 += (c as f64 - expected).powi(2) / expected;
     }

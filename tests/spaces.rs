@@ -174,10 +174,7 @@ const CHI2_999_DOF63: f64 = 103.442;
 /// The area of each cell of the `CELLS × CELLS` grid over `domain`, measured by
 /// triangulating the embedded surface (two triangles per sub-grid quad), independently of
 /// any area-element formula.
-fn triangulated_cell_areas<S: StateSpace>(
-    space: &S,
-    domain: [[f64; 2]; 2],
-) -> Vec<f64> {
+fn triangulated_cell_areas<S: StateSpace>(space: &S, domain: [[f64; 2]; 2]) -> Vec<f64> {
     let [[u0, u1], [v0, v1]] = domain;
     let n = CELLS * SUB;
     let (hu, hv) = ((u1 - u0) / n as f64, (v1 - v0) / n as f64);

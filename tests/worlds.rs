@@ -8,7 +8,10 @@ use pathmodes::{Estimator, Termination, with_problem};
 #[test]
 fn every_world_finds_its_expected_modes() {
     let files = common::world_files();
-    assert!(files.len() >= 7, "expected the shipped scenarios, found {files:?}");
+    assert!(
+        files.len() >= 7,
+        "expected the shipped scenarios, found {files:?}"
+    );
     let mut failures = Vec::new();
     for file in &files {
         let loaded = load_problem(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));

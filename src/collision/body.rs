@@ -5,7 +5,6 @@ use super::sweep::BodyMotion;
 use super::{PlacedShape, World};
 use crate::error::{Error, Result};
 use parry3d::math::Pose;
-use parry3d::shape::SupportMap;
 use std::path::Path;
 
 /// A rigid robot: shapes (parts) at fixed poses in the body frame. The body frame's
@@ -101,15 +100,9 @@ impl Body {
     /// The first part–obstacle contact while the body moves along `motion`, if any.
     pub fn first_sweep_hit(&self, world: &World, motion: &BodyMotion) -> Option<BodyHit> {
         self.parts.iter().enumerate().find_map(|(part, p)| {
-            let swept = motion.swept_aabb(&*p.shape, &p.pose, self.reaches[part]);
-            let m = motion.part_motion(&p.pose);
-            let hull = p
-                .shape
-                .as_support_map()
-                .map(|sm| motion.swept_hull(sm, &p.pose, self.reaches[part]));
-            let exact = motion.angle() == 0.0;
+            let sweep = motion.part_sweep(&*p.shape, &p.pose, self.reaches[part]);
             world
-                .first_sweep_hit(&*p.shape, &m, &swept, hull.as_ref().map(|h| (h as &dyn SupportMap, exact)))
+                .first_sweep_hit(&sweep)
                 .map(|obstacle| BodyHit { part, obstacle })
         })
     }

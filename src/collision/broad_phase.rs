@@ -5,8 +5,8 @@
 use parry3d::bounding_volume::{Aabb, BoundingVolume};
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
 use rapier3d::prelude::{
-    BroadPhaseBvh, ColliderBuilder, ColliderSet, IntegrationParameters, QueryFilter,
-    RigidBodySet, SharedShape,
+    BroadPhaseBvh, ColliderBuilder, ColliderSet, IntegrationParameters, QueryFilter, RigidBodySet,
+    SharedShape,
 };
 
 /// Which bounding-volume hierarchy answers the broad phase.
@@ -46,10 +46,9 @@ impl BroadPhase {
         aabbs: &[Aabb],
     ) -> Self {
         match kind {
-            BroadPhaseKind::Parry => BroadPhase::Parry(Bvh::from_leaves(
-                BvhBuildStrategy::default(),
-                aabbs,
-            )),
+            BroadPhaseKind::Parry => {
+                BroadPhase::Parry(Bvh::from_leaves(BvhBuildStrategy::default(), aabbs))
+            }
             BroadPhaseKind::Rapier => {
                 let mut colliders = ColliderSet::new();
                 let mut broad_phase = BroadPhaseBvh::new();

@@ -35,7 +35,6 @@ pub struct BodyMotion {
     linvel: Vector,
     angvel: Vector,
     angle: f64,
-    end: Pose,
 }
 
 impl BodyMotion {
@@ -52,7 +51,6 @@ impl BodyMotion {
             linvel: Vector::new(d[0] as f32, d[1] as f32, d[2] as f32),
             angvel: Vector::new(w[0] as f32, w[1] as f32, w[2] as f32),
             angle: (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt(),
-            end: to_parry(b.translation, &b.rotation),
         }
     }
 
@@ -68,40 +66,97 @@ impl BodyMotion {
         NonlinearRigidMotion::new(self.start * local, center, self.linvel, self.angvel)
     }
 
-    /// A convex shape (in world coordinates) holding every placement of the convex
-    /// `shape` (framed at `local` in the body, no farther than `reach` from the body
-    /// origin) along the motion: the convex hull of its two end placements, grown by the
-    /// same `reach · θ² / 8` as [`BodyMotion::swept_aabb`]. Each point of the moving shape
-    /// is on the segment between its end positions, give or take that much.
-    pub fn swept_hull<'a>(&self, shape: &'a dyn SupportMap, local: &Pose, reach: f32) -> SweptHull<'a> {
-        let theta = self.angle as f32;
-        SweptHull {
+    /// The sweep of `shape`, framed at `local` in the body and no farther than `reach`
+    /// from the body origin, along this motion.
+    pub fn part_sweep<'a>(&self, shape: &'a dyn Shape, local: &Pose, reach: f32) -> PartSweep<'a> {
+        PartSweep {
             shape,
-            a: self.start * local,
-            b: self.end * local,
-            radius: reach * theta * theta / 8.0 + 1e-5 * (1.0 + reach + self.linvel.length()),
+            motion: self.part_motion(local),
+            angle: self.angle as f32,
+            reach,
+            // f32 rounding of poses along the motion.
+            slack: 1e-5 * (1.0 + reach + self.linvel.length()),
         }
     }
+}
 
-    /// A box holding every placement of `shape` (framed at `local` in the body, and no
-    /// farther than `reach` from the body origin) along the motion.
-    ///
-    /// The box of the end placements, widened by `reach · θ² / 8`: a point turning by
-    /// θ about an axis through the moving origin strays at most that far from the
-    /// straight line between its end positions.
-    pub fn swept_aabb(&self, shape: &dyn Shape, local: &Pose, reach: f32) -> Aabb {
-        let a = shape.compute_aabb(&(self.start * local));
-        let b = shape.compute_aabb(&(self.end * local));
-        let theta = self.angle as f32;
-        let stray = reach * theta * theta / 8.0;
-        // f32 rounding between our end pose and parry's integrated one.
-        let slack = 1e-5 * (1.0 + reach + self.linvel.length());
-        a.merged(&b).loosened(stray + slack)
+/// One shape moving along a [`BodyMotion`], over times `[0, 1]`, with the bounds that
+/// let a check skip the parts of the motion that are far from everything.
+///
+/// Every point of the shape turns by `angle · (t1 - t0)` about an axis through the
+/// moving body origin between times `t0` and `t1`, so it strays at most
+/// `reach · (angle · (t1 - t0))² / 8` from the straight line between its positions at
+/// `t0` and `t1` (the second derivative of its path is at most `reach · angle²`). Hence
+/// [`PartSweep::aabb`] and [`PartSweep::hull`] hold every placement of the shape.
+///
+/// ```
+/// use pathmodes::collision::{RigidPose, sweep::BodyMotion};
+/// use pathmodes::collision::rotation::from_rpy;
+/// use parry3d::math::Pose;
+/// use parry3d::shape::Cuboid;
+/// let a = RigidPose::IDENTITY;
+/// let b = RigidPose { translation: [1.0, 0.0, 0.0], rotation: from_rpy([0.0, 0.0, 3.0]) };
+/// let bar = Cuboid::new(parry3d::math::Vector::new(1.0, 0.1, 0.1));
+/// let sweep = BodyMotion::between(&a, &b).part_sweep(&bar, &Pose::IDENTITY, 1.02);
+/// let aabb = sweep.aabb(0.0, 1.0);
+/// for k in 0..=20 {
+///     let at = sweep.pose_at(k as f32 / 20.0);
+///     let placed = parry3d::shape::Shape::compute_aabb(&bar, &at);
+///     assert!(aabb.mins.x <= placed.mins.x && aabb.maxs.y >= placed.maxs.y);
+/// }
+/// ```
+pub struct PartSweep<'a> {
+    /// The moving shape.
+    pub shape: &'a dyn Shape,
+    /// parry's description of the motion (times `[0, 1]`).
+    pub motion: NonlinearRigidMotion,
+    /// Rotation angle over the whole motion.
+    pub angle: f32,
+    /// Largest distance from the body origin to a point of the shape.
+    pub reach: f32,
+    /// Extra margin for `f32` rounding.
+    pub slack: f32,
+}
+
+impl PartSweep<'_> {
+    /// The shape's pose at time `t`.
+    pub fn pose_at(&self, t: f32) -> Pose {
+        self.motion.position_at_time(t)
+    }
+
+    /// How far a point strays from the straight line between its positions at `t0` and
+    /// `t1`, at most (plus the rounding slack).
+    pub fn stray(&self, t0: f32, t1: f32) -> f32 {
+        let theta = self.angle * (t1 - t0);
+        self.reach * theta * theta / 8.0 + self.slack
+    }
+
+    /// A box holding every placement between times `t0` and `t1`.
+    pub fn aabb(&self, t0: f32, t1: f32) -> Aabb {
+        let a = self.shape.compute_aabb(&self.pose_at(t0));
+        let b = self.shape.compute_aabb(&self.pose_at(t1));
+        a.merged(&b).loosened(self.stray(t0, t1))
+    }
+
+    /// For a convex shape, a convex set (world coordinates) holding every placement
+    /// between `t0` and `t1`: the hull of the two end placements, grown by the stray.
+    pub fn hull(&self, t0: f32, t1: f32) -> Option<SweptHull<'_>> {
+        Some(SweptHull {
+            shape: self.shape.as_support_map()?,
+            a: self.pose_at(t0),
+            b: self.pose_at(t1),
+            radius: self.stray(t0, t1),
+        })
+    }
+
+    /// Whether the shape stays at one orientation (the hull is then the sweep itself).
+    pub fn is_translation(&self) -> bool {
+        self.angle == 0.0
     }
 }
 
 /// The convex hull of a convex shape at two poses, grown by a radius: a support map in
-/// world coordinates (see [`BodyMotion::swept_hull`]).
+/// world coordinates (see [`PartSweep::hull`]).
 pub struct SweptHull<'a> {
     shape: &'a dyn SupportMap,
     a: Pose,
@@ -111,8 +166,14 @@ pub struct SweptHull<'a> {
 
 impl SupportMap for SweptHull<'_> {
     fn local_support_point(&self, dir: Vector) -> Vector {
-        let pa = self.a * self.shape.local_support_point(self.a.rotation.inverse() * dir);
-        let pb = self.b * self.shape.local_support_point(self.b.rotation.inverse() * dir);
+        let pa = self.a
+            * self
+                .shape
+                .local_support_point(self.a.rotation.inverse() * dir);
+        let pb = self.b
+            * self
+                .shape
+                .local_support_point(self.b.rotation.inverse() * dir);
         let p = if pa.dot(dir) >= pb.dot(dir) { pa } else { pb };
         p + dir.normalize_or_zero() * self.radius
     }

@@ -1,15 +1,16 @@
 //! [`World`]: static obstacles with a broad phase, and the two queries the planner asks of
 //! them (does a shape at a pose hit anything; does a shape moving along a segment).
 
+use super::PlacedShape;
 use super::broad_phase::{BroadPhase, BroadPhaseKind};
 use super::shape::{Placed, place};
-use super::PlacedShape;
+use super::sweep::PartSweep;
 use crate::error::Result;
 use parry3d::bounding_volume::Aabb;
 use parry3d::math::Pose;
-use parry3d::query::{self, DefaultQueryDispatcher, NonlinearRigidMotion, QueryDispatcher};
 use parry3d::query::details::intersection_test_support_map_support_map;
-use parry3d::shape::{Shape, SupportMap};
+use parry3d::query::{self, DefaultQueryDispatcher, NonlinearRigidMotion, QueryDispatcher};
+use parry3d::shape::Shape;
 use std::path::Path;
 
 /// The obstacles of a rigid-body problem, each a parry shape at a pose, behind a
@@ -130,7 +131,12 @@ impl World {
 
     /// [`World::first_hit`] with the shape's box at `pose` already known.
     #[inline]
-    pub(crate) fn first_hit_in(&self, shape: &dyn Shape, pose: &Pose, aabb: &Aabb) -> Option<usize> {
+    pub(crate) fn first_hit_in(
+        &self,
+        shape: &dyn Shape,
+        pose: &Pose,
+        aabb: &Aabb,
+    ) -> Option<usize> {
         let mut found = None;
         self.broad_phase.any(aabb, |i| {
             let o = &self.obstacles[i];
@@ -147,42 +153,64 @@ impl World {
         found
     }
 
-    /// The index of an obstacle that `shape` touches while moving along `motion` over
-    /// times `[0, 1]`, if any; `swept` must hold every placement of the shape along the
-    /// motion (see [`BodyMotion::swept_aabb`](super::sweep::BodyMotion::swept_aabb)).
+    /// The index of an obstacle that the moving shape of `sweep` touches at some time in
+    /// `[0, 1]`, if any.
     ///
-    /// `hull`, when given, must likewise hold the whole sweep (see
-    /// [`BodyMotion::swept_hull`](super::sweep::BodyMotion::swept_hull)): a convex
-    /// obstacle it misses is passed without the (much dearer) nonlinear cast, and when
-    /// `exact` says the hull is the sweep itself (a pure translation), a convex obstacle
-    /// it hits is a hit.
-    pub fn first_sweep_hit(
-        &self,
-        shape: &dyn Shape,
-        motion: &NonlinearRigidMotion,
-        swept: &Aabb,
-        hull: Option<(&dyn SupportMap, bool)>,
-    ) -> Option<usize> {
+    /// The time interval is bisected (at most [`SWEEP_DEPTH`] times) while the sweep's
+    /// hull over a piece touches a convex obstacle; a piece whose hull touches nothing is
+    /// free, and a piece still touching at the deepest level — or any piece near a
+    /// non-convex obstacle — is settled by parry's exact `cast_shapes_nonlinear`. A pure
+    /// translation is settled by the hull alone (it is the swept volume).
+    pub fn first_sweep_hit(&self, sweep: &PartSweep<'_>) -> Option<usize> {
+        self.piece_hit(sweep, 0.0, 1.0, SWEEP_DEPTH)
+    }
+
+    fn piece_hit(&self, sweep: &PartSweep<'_>, t0: f32, t1: f32, depth: u32) -> Option<usize> {
+        let aabb = sweep.aabb(t0, t1);
+        let hull = sweep.hull(t0, t1);
         let mut found = None;
-        self.broad_phase.any(swept, |i| {
+        let mut split = false;
+        self.broad_phase.any(&aabb, |i| {
             let o = &self.obstacles[i];
-            if let (Some((hull, exact)), Some(convex)) = (hull, o.shape.as_support_map()) {
-                let touches = intersection_test_support_map_support_map(&o.pose, hull, convex);
-                if !touches || exact {
-                    if touches {
-                        found = Some(i);
-                    }
-                    return touches;
+            if let (Some(hull), Some(convex)) = (&hull, o.shape.as_support_map()) {
+                if !intersection_test_support_map_support_map(&o.pose, hull, convex) {
+                    return false;
+                }
+                if sweep.is_translation() {
+                    found = Some(i);
+                    return true;
+                }
+                if depth > 0 {
+                    split = true;
+                    return true;
                 }
             }
             let still = NonlinearRigidMotion::constant_position(o.pose);
-            let hit = query::cast_shapes_nonlinear(motion, shape, &still, &*o.shape, 0.0, 1.0, true)
-                .map_or(true, |h| h.is_some());
+            // An unsupported pair counts as a hit.
+            let hit = query::cast_shapes_nonlinear(
+                &sweep.motion,
+                sweep.shape,
+                &still,
+                &*o.shape,
+                t0,
+                t1,
+                true,
+            )
+            .map_or(true, |h| h.is_some());
             if hit {
                 found = Some(i);
             }
             hit
         });
-        found
+        if !split {
+            return found;
+        }
+        let tm = 0.5 * (t0 + t1);
+        self.first_hit(sweep.shape, &sweep.pose_at(tm))
+            .or_else(|| self.piece_hit(sweep, t0, tm, depth - 1))
+            .or_else(|| self.piece_hit(sweep, tm, t1, depth - 1))
     }
 }
+
+/// How many times [`World::first_sweep_hit`] bisects a motion before it casts.
+pub const SWEEP_DEPTH: u32 = 7;

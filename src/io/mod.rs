@@ -4,7 +4,9 @@ mod atomic;
 mod problem_file;
 
 pub use atomic::write_atomic;
-pub use problem_file::{AnyProblem, Expect, LoadedProblem, ProblemFile, load_problem, parse_problem};
+pub use problem_file::{
+    AnyProblem, Expect, LoadedProblem, ProblemFile, load_problem, parse_problem,
+};
 
 /// Run `$body` with `$p` bound to the typed [`Problem`](crate::problem::Problem) inside
 /// an [`AnyProblem`], whatever its space.

@@ -193,7 +193,9 @@ fn invalid(message: String) -> Error {
 fn build(file: ProblemFile) -> Result<AnyProblem> {
     let r = file.robot.radius;
     if !(r.is_finite() && r >= 0.0) {
-        return Err(invalid(format!("robot.radius must be a finite number ≥ 0, got {r}")));
+        return Err(invalid(format!(
+            "robot.radius must be a finite number ≥ 0, got {r}"
+        )));
     }
     let kind = file.space.kind.as_str();
     let spec = &file.space;
@@ -221,15 +223,19 @@ fn build(file: ProblemFile) -> Result<AnyProblem> {
         if present && !allowed.contains(&key) {
             return Err(invalid(format!(
                 "space.{key} does not apply to a {kind} space (it takes: {})",
-                if allowed.is_empty() { "nothing".to_string() } else { allowed.join(", ") }
+                if allowed.is_empty() {
+                    "nothing".to_string()
+                } else {
+                    allowed.join(", ")
+                }
             )));
         }
     }
     match kind {
         "plane" => {
-            let bounds = spec
-                .bounds
-                .ok_or_else(|| invalid("a plane needs space.bounds = [[x_min, x_max], [y_min, y_max]]".into()))?;
+            let bounds = spec.bounds.ok_or_else(|| {
+                invalid("a plane needs space.bounds = [[x_min, x_max], [y_min, y_max]]".into())
+            })?;
             let space = Plane::new(bounds)?;
             let world = plane_world(&file.obstacles, r)?;
             finish(file, space, world).map(AnyProblem::Plane)
@@ -275,7 +281,9 @@ fn positive(name: &str, v: f64) -> Result<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(invalid(format!("{name} must be a positive finite number, got {v}")))
+        Err(invalid(format!(
+            "{name} must be a positive finite number, got {v}"
+        )))
     }
 }
 
@@ -337,16 +345,24 @@ fn plane_world(obstacles: &[ObstacleSpec], robot_radius: f64) -> Result<PlaneObs
             positive(&format!("obstacles[{i}].circle.radius"), c.radius)?;
             world.circles.push(c);
         } else if let Some(p) = &o.polygon {
-            polygons.push(Polygon::new(p.clone()).map_err(|e| invalid(format!("obstacles[{i}]: {e}")))?);
+            polygons.push(
+                Polygon::new(p.clone()).map_err(|e| invalid(format!("obstacles[{i}]: {e}")))?,
+            );
         } else {
-            return Err(invalid(format!("obstacles[{i}]: a ball is a surface obstacle; the plane takes circle or polygon")));
+            return Err(invalid(format!(
+                "obstacles[{i}]: a ball is a surface obstacle; the plane takes circle or polygon"
+            )));
         }
     }
     world.polygons = polygons;
     Ok(world)
 }
 
-fn surface_world<S: StateSpace>(obstacles: &[ObstacleSpec], robot_radius: f64, space: S) -> Result<SurfaceObstacles<S>> {
+fn surface_world<S: StateSpace>(
+    obstacles: &[ObstacleSpec],
+    robot_radius: f64,
+    space: S,
+) -> Result<SurfaceObstacles<S>> {
     let mut balls = Vec::new();
     for (i, o) in obstacles.iter().enumerate() {
         one_shape(i, o)?;
@@ -371,6 +387,8 @@ fn check_finite(i: usize, c: &[f64]) -> Result<()> {
     if c.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {
-        Err(invalid(format!("obstacles[{i}] has a non-finite centre {c:?}")))
+        Err(invalid(format!(
+            "obstacles[{i}] has a non-finite centre {c:?}"
+        )))
     }
 }

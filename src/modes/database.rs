@@ -56,7 +56,12 @@ impl<S: StateSpace> ModeDatabase<S> {
 
     /// Take a proposed path: optimize it once, then either update an equivalent mode (if
     /// cheaper), drop it (if an equivalent mode is cheaper), or store it as a new mode.
-    pub fn propose(&mut self, problem: &Problem<S>, optimizer: &dyn PathOptimizer<S>, path: Path<S>) {
+    pub fn propose(
+        &mut self,
+        problem: &Problem<S>,
+        optimizer: &dyn PathOptimizer<S>,
+        path: Path<S>,
+    ) {
         if !problem.check_path(&path) {
             return;
         }
@@ -99,14 +104,23 @@ impl<S: StateSpace> ModeDatabase<S> {
         self.modes[i].update(p, next, self.step, eps_e, n_e);
         if let Some(j) = self.equivalent_to(problem, &self.modes[i], Some(i)) {
             self.merges += 1;
-            let drop = if self.modes[i].cost < self.modes[j].cost { j } else { i };
+            let drop = if self.modes[i].cost < self.modes[j].cost {
+                j
+            } else {
+                i
+            };
             self.modes.remove(drop);
         }
         true
     }
 
     /// Index of the first stored mode (other than `skip`) closer than ε to `mode`.
-    fn equivalent_to(&self, problem: &Problem<S>, mode: &Mode<S>, skip: Option<usize>) -> Option<usize> {
+    fn equivalent_to(
+        &self,
+        problem: &Problem<S>,
+        mode: &Mode<S>,
+        skip: Option<usize>,
+    ) -> Option<usize> {
         let eps = problem.params.epsilon;
         let kind = problem.params.equivalence;
         self.modes.iter().enumerate().position(|(j, other)| {
@@ -116,7 +130,8 @@ impl<S: StateSpace> ModeDatabase<S> {
 
     /// The stored paths, cheapest first.
     pub fn into_modes(mut self) -> Vec<Mode<S>> {
-        self.modes.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.id.cmp(&b.id)));
+        self.modes
+            .sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.id.cmp(&b.id)));
         self.modes
     }
 

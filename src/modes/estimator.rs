@@ -64,7 +64,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         let mut roadmap = SparseRoadmap::new(problem);
         let mut database = ModeDatabase::new(problem);
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
-        let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x5eed_0f_da7a_ba5e);
+        let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x005e_ed0f_da7a_ba5e);
         let mut iterations = 0u64;
         let mut swept = false;
         let termination = loop {

@@ -1,7 +1,7 @@
 //! A planning problem: a space, a validity checker, start, goal and parameters.
 
 mod params;
-mod problem;
+mod planning_problem;
 
 pub use params::PlannerParams;
-pub use problem::{Path, Problem};
+pub use planning_problem::{Path, Problem};

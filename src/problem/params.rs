@@ -105,12 +105,14 @@ impl PlannerParams {
                 ),
             });
         }
-        if let Some(t) = self.time_limit {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(Error::InvalidProblem {
-                    message: format!("planner.time_limit must be a positive number of seconds, got {t}"),
-                });
-            }
+        if let Some(t) = self.time_limit
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "planner.time_limit must be a positive number of seconds, got {t}"
+                ),
+            });
         }
         if self.max_failures == 0 {
             return Err(Error::InvalidProblem {

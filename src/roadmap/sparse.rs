@@ -118,8 +118,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
 
     /// Whether start and goal are connected.
     pub fn solved(&mut self) -> bool {
-        self.components
-            .same(self.start.index(), self.goal.index())
+        self.components.same(self.start.index(), self.goal.index())
     }
 
     /// Draw one sample and apply the rules; returns what happened and the new proposals.

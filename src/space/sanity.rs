@@ -243,9 +243,9 @@ fn check_far_bounds<S: StateSpace>(
         .iter()
         .map(|c| c + rng.random_range(-10.0..10.0) * extent)
         .collect();
-    let mut s = space
-        .state_from_coordinates(&far)
-        .map_err(|e| format!("{kind}: trial {trial}: state_from_coordinates({far:?}) failed: {e}"))?;
+    let mut s = space.state_from_coordinates(&far).map_err(|e| {
+        format!("{kind}: trial {trial}: state_from_coordinates({far:?}) failed: {e}")
+    })?;
     space.enforce_bounds(&mut s);
     ensure!(
         space.satisfies_bounds(&s),

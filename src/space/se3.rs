@@ -173,9 +173,7 @@ impl StateSpace for Se3 {
     fn state_from_coordinates(&self, c: &[f64]) -> Result<Se3State> {
         check_coordinates(self.kind(), c, 7)?;
         let q = unit([c[3], c[4], c[5], c[6]]).ok_or_else(|| Error::InvalidProblem {
-            message: format!(
-                "se3 state {c:?} has a zero quaternion; the identity is [0, 0, 0, 1]"
-            ),
+            message: format!("se3 state {c:?} has a zero quaternion; the identity is [0, 0, 0, 1]"),
         })?;
         Ok(with_quat([c[0], c[1], c[2]], q))
     }

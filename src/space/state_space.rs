@@ -43,8 +43,7 @@ pub trait StateSpace: Send + Sync {
     fn sample_uniform(&self, rng: &mut PlannerRng) -> Self::State;
 
     /// A state at distance at most `distance` from `near`, drawn at random.
-    fn sample_near(&self, near: &Self::State, distance: f64, rng: &mut PlannerRng)
-    -> Self::State;
+    fn sample_near(&self, near: &Self::State, distance: f64, rng: &mut PlannerRng) -> Self::State;
 
     /// The largest distance between two states of the space (its diameter).
     fn maximum_extent(&self) -> f64;

@@ -87,9 +87,7 @@ impl MotionValidity<Se2> for ContinuousMotion {
         a: &Se2State,
         b: &Se2State,
     ) -> bool {
-        validity.is_valid(b)
-            && probe(space, validity, a, b)
-            && self.segment_hit_se2(a, b).is_none()
+        validity.is_valid(b) && probe(space, validity, a, b) && self.segment_hit_se2(a, b).is_none()
     }
 
     fn resolution(&self) -> f64 {
@@ -109,9 +107,7 @@ impl MotionValidity<Se3> for ContinuousMotion {
         a: &Se3State,
         b: &Se3State,
     ) -> bool {
-        validity.is_valid(b)
-            && probe(space, validity, a, b)
-            && self.segment_hit_se3(a, b).is_none()
+        validity.is_valid(b) && probe(space, validity, a, b) && self.segment_hit_se3(a, b).is_none()
     }
 
     fn resolution(&self) -> f64 {

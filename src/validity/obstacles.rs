@@ -76,9 +76,7 @@ impl Polygon {
                         vertices[(j + 1) % n],
                     )
                 {
-                    return bad(format!(
-                        "polygon is not simple: edge {i} crosses edge {j}"
-                    ));
+                    return bad(format!("polygon is not simple: edge {i} crosses edge {j}"));
                 }
             }
         }
@@ -256,10 +254,7 @@ impl<S: StateSpace> StateValidity<S::State> for SurfaceObstacles<S> {
     fn collision_report(&self, s: &S::State) -> Option<String> {
         self.first_hit(s).map(|i| {
             let b = &self.balls[i];
-            format!(
-                "obstacle {i} (ball at {:?}, radius {})",
-                b.center, b.radius
-            )
+            format!("obstacle {i} (ball at {:?}, radius {})", b.center, b.radius)
         })
     }
 }

@@ -67,7 +67,15 @@ mod tests {
     #[test]
     fn parses_run_with_flags() {
         let cli = Cli::try_parse_from([
-            "pathmodes", "run", "w.toml", "--seed", "7", "--time-limit", "2.5", "--json", "o.json",
+            "pathmodes",
+            "run",
+            "w.toml",
+            "--seed",
+            "7",
+            "--time-limit",
+            "2.5",
+            "--json",
+            "o.json",
         ])
         .unwrap();
         let Some(Command::Run(args)) = cli.command else {
@@ -81,7 +89,10 @@ mod tests {
     #[test]
     fn parses_bench_paper_default_runs() {
         let cli = Cli::try_parse_from(["pathmodes", "bench", "paper"]).unwrap();
-        let Some(Command::Bench { which: BenchCommand::Paper(args) }) = cli.command else {
+        let Some(Command::Bench {
+            which: BenchCommand::Paper(args),
+        }) = cli.command
+        else {
             panic!("expected bench paper")
         };
         assert_eq!(args.runs, 10);
@@ -89,7 +100,12 @@ mod tests {
 
     #[test]
     fn no_arguments_is_the_demo() {
-        assert!(Cli::try_parse_from(["pathmodes"]).unwrap().command.is_none());
+        assert!(
+            Cli::try_parse_from(["pathmodes"])
+                .unwrap()
+                .command
+                .is_none()
+        );
     }
 
     #[test]

@@ -47,7 +47,12 @@ pub fn collapse<S: StateSpace>(
             if d < threshold
                 && improves(d, cum[j] - cum[i])
                 && problem.check_motion(&path[i], &path[j])
-                && within_deviation(problem, &path[i..=j], &[path[i].clone(), path[j].clone()], max_deviation)
+                && within_deviation(
+                    problem,
+                    &path[i..=j],
+                    &[path[i].clone(), path[j].clone()],
+                    max_deviation,
+                )
             {
                 cut = Some(j);
                 break;

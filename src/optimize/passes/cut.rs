@@ -67,8 +67,12 @@ pub fn cut_corners<S: StateSpace>(
             if !improves(new, old) || old - new <= min_gain {
                 break; // smaller cuts gain even less
             }
-            if within_deviation(problem, &[a.clone(), v.clone(), b.clone()], &[a.clone(), p.clone(), q.clone(), b.clone()], max_deviation)
-                && problem.check_motion(&p, &q)
+            if within_deviation(
+                problem,
+                &[a.clone(), v.clone(), b.clone()],
+                &[a.clone(), p.clone(), q.clone(), b.clone()],
+                max_deviation,
+            ) && problem.check_motion(&p, &q)
                 && problem.check_motion(a, &p)
                 && problem.check_motion(&q, b)
             {
@@ -104,7 +108,10 @@ mod tests {
         let apex = 5.0 + 4.0 * (0.25f64).asin().tan() + 1e-3;
         let before = vec![[1.0, 5.0], [5.0, apex], [9.0, 5.0]];
         let mut path = before.clone();
-        assert_eq!(cut_corners(&p, &mut path, 1e-6, 1e-4, 100, f64::INFINITY), 1);
+        assert_eq!(
+            cut_corners(&p, &mut path, 1e-6, 1e-4, 100, f64::INFINITY),
+            1
+        );
         assert_eq!(path.len(), 4);
         assert!(p.path_cost(&path) < p.path_cost(&before) - 1e-3);
         assert_invariants(&p, &before, &path);
@@ -132,7 +139,10 @@ mod tests {
         assert_eq!(path, straight);
         let bend = vec![[1.0, 1.0], [2.0, 1.01], [3.0, 1.0]];
         let mut path = bend.clone();
-        assert_eq!(cut_corners(&p, &mut path, 1e-3, 1e-3, 100, f64::INFINITY), 0);
+        assert_eq!(
+            cut_corners(&p, &mut path, 1e-3, 1e-3, 100, f64::INFINITY),
+            0
+        );
         assert_eq!(path, bend);
     }
 }

@@ -97,7 +97,8 @@ pub fn within_deviation<S: crate::space::StateSpace>(
     let space = &problem.space;
     // Each point of either piece is within half that piece's length of a shared end
     // point, so two short pieces cannot deviate by more than `max_deviation`.
-    let length = |p: &[S::State]| -> f64 { p.windows(2).map(|w| space.distance(&w[0], &w[1])).sum() };
+    let length =
+        |p: &[S::State]| -> f64 { p.windows(2).map(|w| space.distance(&w[0], &w[1])).sum() };
     if length(old).max(length(new)) <= 2.0 * max_deviation {
         return true;
     }

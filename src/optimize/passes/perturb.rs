@@ -75,7 +75,12 @@ pub fn perturb<S: StateSpace>(
         let old = space.distance(a, v) + space.distance(v, b);
         let new = space.distance(a, &candidate) + space.distance(&candidate, b);
         if improves(new, old)
-            && within_deviation(problem, &[a.clone(), v.clone(), b.clone()], &[a.clone(), candidate.clone(), b.clone()], max_deviation)
+            && within_deviation(
+                problem,
+                &[a.clone(), v.clone(), b.clone()],
+                &[a.clone(), candidate.clone(), b.clone()],
+                max_deviation,
+            )
             && problem.check_motion(a, &candidate)
             && problem.check_motion(&candidate, b)
         {
@@ -123,7 +128,10 @@ mod tests {
         let p = world();
         let mut path = zigzag();
         let mut rng = PlannerRng::seed_from_u64(7);
-        assert_eq!(perturb(&p, &mut path, &mut rng, 10, 0.0, 0.0, f64::INFINITY), 0);
+        assert_eq!(
+            perturb(&p, &mut path, &mut rng, 10, 0.0, 0.0, f64::INFINITY),
+            0
+        );
         assert_eq!(path, zigzag());
     }
 }

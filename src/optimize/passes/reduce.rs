@@ -34,7 +34,11 @@ use crate::space::StateSpace;
 /// assert_eq!(reduce(&p, &mut path, f64::INFINITY), 3);
 /// assert_eq!(path, vec![[1.0, 1.0], [9.0, 1.0]]);
 /// ```
-pub fn reduce<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation: f64) -> usize {
+pub fn reduce<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    max_deviation: f64,
+) -> usize {
     let n = path.len();
     if n < 3 {
         return 0;
@@ -79,7 +83,12 @@ fn bisect<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation
             continue; // the sub-path runs along its chord: nothing to gain inside
         }
         if problem.check_motion(a, b)
-            && within_deviation(problem, &path[i..=j], &[a.clone(), b.clone()], max_deviation)
+            && within_deviation(
+                problem,
+                &path[i..=j],
+                &[a.clone(), b.clone()],
+                max_deviation,
+            )
         {
             keep[i + 1..j].iter_mut().for_each(|k| *k = false);
         } else if j - i > 2 {

@@ -58,7 +58,12 @@ pub fn smooth<S: StateSpace>(
                 let s = space.interpolate(v, &mid, t);
                 let new = space.distance(a, &s) + space.distance(&s, b);
                 if improves(new, old)
-                    && within_deviation(problem, &[a.clone(), v.clone(), b.clone()], &[a.clone(), s.clone(), b.clone()], max_deviation)
+                    && within_deviation(
+                        problem,
+                        &[a.clone(), v.clone(), b.clone()],
+                        &[a.clone(), s.clone(), b.clone()],
+                        max_deviation,
+                    )
                     && problem.check_motion(a, &s)
                     && problem.check_motion(&s, b)
                 {

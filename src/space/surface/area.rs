@@ -8,7 +8,7 @@
 use super::Point2;
 use crate::space::PlannerRng;
 use rand::RngExt;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
 /// Step of the central differences in [`Parametrization::area_element`].
 const DIFFERENCE_STEP: f64 = 1e-5;
@@ -289,16 +289,6 @@ pub(super) fn wrap_counting(x: f64, period: f64) -> (f64, i64) {
     (w, k)
 }
 
-/// An angle reduced into `[-π, π)`, untouched when already there.
-#[inline]
-pub(super) fn wrap_pi(a: f64) -> f64 {
-    if (-PI..PI).contains(&a) {
-        a
-    } else {
-        wrap_angle(a + PI) - PI
-    }
-}
-
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
@@ -322,6 +312,7 @@ fn norm(a: [f64; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     #[test]
     fn wrapping_helpers() {
@@ -337,8 +328,5 @@ mod tests {
         assert!((w - 0.5).abs() < 1e-14 && k == 2);
         let (w, k) = wrap_counting(-1e-18, PI);
         assert!((0.0..PI).contains(&w) && (k == -1 || (k == 0 && w == 0.0)));
-        assert_eq!(wrap_pi(1.0), 1.0);
-        assert_eq!(wrap_pi(PI), -PI);
-        assert!((wrap_pi(-PI - 0.5) - (PI - 0.5)).abs() < 1e-14);
     }
 }

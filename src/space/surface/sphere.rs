@@ -92,7 +92,11 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 
 /// A unit vector orthogonal to `a` (for antipodal interpolation).
 fn orthogonal(a: [f64; 3]) -> [f64; 3] {
-    let helper = if a[2].abs() < 0.9 { [0.0, 0.0, 1.0] } else { [1.0, 0.0, 0.0] };
+    let helper = if a[2].abs() < 0.9 {
+        [0.0, 0.0, 1.0]
+    } else {
+        [1.0, 0.0, 0.0]
+    };
     let c = cross(a, helper);
     let n = norm(c);
     c.map(|x| x / n)

@@ -173,7 +173,8 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
     }
     print_table(&rows);
     if let Some(out) = args.json {
-        let text = serde_json::to_string_pretty(&Report { rows }).context("serializing the table")?;
+        let text =
+            serde_json::to_string_pretty(&Report { rows }).context("serializing the table")?;
         write_atomic(&out, text.as_bytes())?;
     }
     Ok(())
@@ -182,7 +183,14 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
 fn print_table(rows: &[Row]) {
     println!(
         "{:<8} | {:>15} {:>5} {:>6} | {:>22} {:>14} {:>7} {:>8}",
-        "surface", "paper t (s)", "m", "n", "ours t (s) mean ± std", "m mean/min/max", "n", "speedup"
+        "surface",
+        "paper t (s)",
+        "m",
+        "n",
+        "ours t (s) mean ± std",
+        "m mean/min/max",
+        "n",
+        "speedup"
     );
     for r in rows {
         println!(

@@ -4,7 +4,10 @@ use pathmodes::ModeSet;
 
 /// The modes as a table, and a summary line.
 pub fn print_mode_table(set: &ModeSet) {
-    println!("{:>4}  {:>10}  {:>7}  {:>9}", "mode", "cost", "states", "converged");
+    println!(
+        "{:>4}  {:>10}  {:>7}  {:>9}",
+        "mode", "cost", "states", "converged"
+    );
     for (i, m) in set.modes.iter().enumerate() {
         println!(
             "{:>4}  {:>10.4}  {:>7}  {:>9}",
