@@ -213,4 +213,4 @@ impl World {
 }
 
 /// How many times [`World::first_sweep_hit`] bisects a motion before it casts.
-pub const SWEEP_DEPTH: u32 = 7;
+pub const SWEEP_DEPTH: u32 = 5;

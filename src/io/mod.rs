@@ -1,9 +1,11 @@
 //! Reading problem files and writing results.
 
 mod atomic;
+mod moveit_scene;
 mod problem_file;
 
 pub use atomic::write_atomic;
+pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use problem_file::{
     AnyProblem, Expect, LoadedProblem, ProblemFile, load_problem, parse_problem,
 };

@@ -62,6 +62,50 @@ pub fn directed_hausdorff<S: StateSpace>(
     worst
 }
 
+/// An upper bound on the Hausdorff distance between two curves with common end points,
+/// in `O(|a| + |b|)`: the largest distance met while walking both point sequences from
+/// start to end, each step advancing whichever side keeps the pair closer (a monotone
+/// matching, so the bound holds for the Fréchet distance and hence the Hausdorff
+/// distance).
+///
+/// ```
+/// use pathmodes::modes::{densify, frechet_upper_bound};
+/// use pathmodes::space::Plane;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let a = densify(&plane, &[[0.0, 0.0], [4.0, 0.0]], 0.01);
+/// let b = densify(&plane, &[[0.0, 0.0], [2.0, 0.5], [4.0, 0.0]], 0.01);
+/// let bound = frechet_upper_bound(&plane, &a, &b);
+/// assert!(bound >= 0.5 - 1e-9 && bound < 0.52);
+/// ```
+pub fn frechet_upper_bound<S: StateSpace>(space: &S, a: &[S::State], b: &[S::State]) -> f64 {
+    if a.is_empty() || b.is_empty() {
+        return f64::INFINITY;
+    }
+    let (mut i, mut j) = (0, 0);
+    let mut worst = space.distance(&a[0], &b[0]);
+    while i + 1 < a.len() || j + 1 < b.len() {
+        let step_a = (i + 1 < a.len()).then(|| space.distance(&a[i + 1], &b[j]));
+        let step_b = (j + 1 < b.len()).then(|| space.distance(&a[i], &b[j + 1]));
+        let d = match (step_a, step_b) {
+            (Some(da), Some(db)) if da <= db => {
+                i += 1;
+                da
+            }
+            (_, Some(db)) => {
+                j += 1;
+                db
+            }
+            (Some(da), None) => {
+                i += 1;
+                da
+            }
+            (None, None) => break,
+        };
+        worst = worst.max(d);
+    }
+    worst
+}
+
 /// Indices `0..n` with the middle first, then the quarter points, and so on.
 struct BisectionOrder {
     queue: std::collections::VecDeque<(usize, usize)>,

@@ -9,7 +9,7 @@ mod termination;
 
 pub use database::ModeDatabase;
 pub use estimator::Estimator;
-pub use hausdorff::{Equivalence, densify, directed_hausdorff, hausdorff};
+pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
 pub use mode::Mode;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
 pub use termination::Termination;

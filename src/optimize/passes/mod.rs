@@ -105,6 +105,12 @@ pub fn within_deviation<S: crate::space::StateSpace>(
     let step = max_deviation / 2.0;
     let a = crate::modes::densify(space, old, step);
     let b = crate::modes::densify(space, new, step);
+    // A monotone walk bounds the distance from above in linear time; most accepted edits
+    // are gentle deformations that it settles, leaving the quadratic exact test to the
+    // doubtful ones.
+    if crate::modes::frechet_upper_bound(space, &a, &b) <= max_deviation {
+        return true;
+    }
     let kind = crate::modes::Equivalence::Symmetric;
     crate::modes::hausdorff(space, &a, &b, kind, max_deviation) <= max_deviation
 }
