@@ -67,7 +67,10 @@ fn mesh_file() -> (PathBuf, [f64; 3]) {
     let mut rng = PlannerRng::seed_from_u64(5);
     let mut obj = String::new();
     for _ in 0..200 {
-        let (u, v): (f64, f64) = (rng.random_range(0.0..6.283), rng.random_range(-1.0..1.0));
+        let (u, v): (f64, f64) = (
+            rng.random_range(0.0..std::f64::consts::TAU),
+            rng.random_range(-1.0..1.0),
+        );
         let r = (1.0 - v * v).sqrt();
         obj += &format!(
             "v {} {} {}\n",

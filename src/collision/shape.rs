@@ -130,7 +130,7 @@ pub fn build(spec: &ShapeSpec, what: &str, base_dir: &Path) -> Result<(SharedSha
             let hull = SharedShape::convex_hull(&mesh.vertices).ok_or_else(|| Error::Mesh {
                 path: path.clone(),
                 message: format!(
-                    "the {} vertices have no 3-D convex hull (flat or degenerate)",
+                    "the {} vertices have no convex hull (all on one line, or degenerate)",
                     mesh.vertices.len()
                 ),
             })?;

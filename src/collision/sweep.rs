@@ -178,3 +178,66 @@ impl SupportMap for SweptHull<'_> {
         p + dir.normalize_or_zero() * self.radius
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::RigidPose;
+    use crate::space::{PlannerRng, Se3, StateSpace};
+    use parry3d::shape::Cuboid;
+    use rand::{RngExt, SeedableRng};
+
+    fn pose_of(s: &[f64; 7]) -> RigidPose {
+        RigidPose {
+            translation: [s[0], s[1], s[2]],
+            rotation: [s[3], s[4], s[5], s[6]],
+        }
+    }
+
+    /// parry's motion passes through the states the space interpolates, and the
+    /// piece bounds hold every placement along it.
+    #[test]
+    fn parry_motion_follows_the_interpolation_and_stays_in_its_bounds() {
+        let se3 = Se3::new([[-2.0, 2.0]; 3], 1.0).unwrap();
+        let mut rng = PlannerRng::seed_from_u64(3);
+        let bar = Cuboid::new(Vector::new(0.6, 0.1, 0.2));
+        let local = to_parry(
+            [0.3, -0.2, 0.1],
+            &crate::collision::rotation::from_rpy([0.3, 0.2, 0.1]),
+        );
+        let reach = super::super::shape::reach(&parry3d::shape::SharedShape::new(bar), &local);
+        for _ in 0..200 {
+            let (a, b) = (se3.sample_uniform(&mut rng), se3.sample_uniform(&mut rng));
+            let motion = BodyMotion::between(&pose_of(&a), &pose_of(&b));
+            let sweep = motion.part_sweep(&bar, &local, reach);
+            let (t0, t1): (f32, f32) = (rng.random_range(0.0..0.5), rng.random_range(0.5..1.0));
+            let aabb = sweep.aabb(t0, t1);
+            let hull = sweep.hull(t0, t1).unwrap();
+            for k in 0..=16 {
+                let t = t0 + (t1 - t0) * k as f32 / 16.0;
+                let at = sweep.pose_at(t);
+                let expected = pose_of(&se3.interpolate(&a, &b, t as f64)).to_parry() * local;
+                assert!(
+                    (at.translation - expected.translation).length() < 1e-4
+                        && at.rotation.dot(expected.rotation).abs() > 1.0 - 1e-6,
+                    "{at:?} vs {expected:?}"
+                );
+                let placed = bar.compute_aabb(&at);
+                assert!(aabb.contains(&placed), "{aabb:?} does not hold {placed:?}");
+                for _ in 0..8 {
+                    let d = Vector::new(
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                    );
+                    let point = at * bar.local_support_point(at.rotation.inverse() * d);
+                    let bound = hull.local_support_point(d).dot(d);
+                    assert!(
+                        point.dot(d) <= bound + 1e-4,
+                        "hull misses {point:?} along {d:?}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -21,6 +21,8 @@ macro_rules! with_problem {
             $crate::io::AnyProblem::Torus($p) => $body,
             $crate::io::AnyProblem::Mobius($p) => $body,
             $crate::io::AnyProblem::Klein($p) => $body,
+            $crate::io::AnyProblem::Se2($p) => $body,
+            $crate::io::AnyProblem::Se3($p) => $body,
         }
     };
 }

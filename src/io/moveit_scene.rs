@@ -110,7 +110,11 @@ fn add_object(
         .zip(&object.primitive_poses)
         .enumerate()
     {
-        let name = if several { format!("{id}/{k}") } else { id.clone() };
+        let name = if several {
+            format!("{id}/{k}")
+        } else {
+            id.clone()
+        };
         let shape = primitive.shape(&name)?;
         let pose = base.compose(&pose.resolve(&name, &mut out.notes)?);
         out.obstacles

@@ -2,13 +2,18 @@
 
 use crate::error::{Error, Result};
 use crate::problem::{PlannerParams, Problem};
-use crate::space::{Klein, Mobius, Plane, Sphere, StateSpace, Torus};
-use crate::validity::{Ball, Circle, PlaneObstacles, Polygon, SurfaceObstacles};
+use crate::collision::{Body, PlacedShape, World};
+use crate::problem::MotionCheck;
+use crate::space::{Klein, Mobius, Plane, Se2, Se3, Sphere, StateSpace, Torus};
+use crate::validity::{
+    Ball, Circle, ContinuousMotion, PlaneObstacles, Polygon, RigidValidity, SurfaceObstacles,
+};
+use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// The space kinds a problem file can name.
-pub const SPACE_KINDS: &str = "plane, sphere, torus, mobius, klein";
+pub const SPACE_KINDS: &str = "plane, sphere, torus, mobius, klein, se2, se3";
 
 /// A problem file as written (see `worlds/` for examples).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -24,9 +29,13 @@ pub struct ProblemFile {
     /// The robot.
     #[serde(default)]
     pub robot: RobotSpec,
-    /// Obstacles.
+    /// Obstacles: [`ObstacleSpec`] tables on the plane and surfaces, [`PlacedShape`]
+    /// tables (`type = "box"`, ...) for rigid bodies; read once the space kind is known.
     #[serde(default)]
-    pub obstacles: Vec<ObstacleSpec>,
+    pub obstacles: Vec<toml::Table>,
+    /// Obstacles from elsewhere (rigid bodies).
+    #[serde(default)]
+    pub world: WorldSpec,
     /// Start and goal.
     pub query: QuerySpec,
     /// Estimator parameters (all optional).
@@ -43,8 +52,13 @@ pub struct ProblemFile {
 pub struct SpaceSpec {
     /// One of [`SPACE_KINDS`].
     pub kind: String,
-    /// Plane: `[[x_min, x_max], [y_min, y_max]]`.
-    pub bounds: Option<[[f64; 2]; 2]>,
+    /// Plane and `se2`: `[[x_min, x_max], [y_min, y_max]]`; `se3`: also `[z_min, z_max]`.
+    pub bounds: Option<Vec<[f64; 2]>>,
+    /// `se2`: the height (z) of the plane the body moves in (default 0).
+    pub height: Option<f64>,
+    /// `se2`/`se3`: distance units per radian of rotation (default: the body's reach,
+    /// the largest distance from its origin to a point of it).
+    pub rotation_weight: Option<f64>,
     /// Sphere radius; Möbius strip centre-line radius.
     pub radius: Option<f64>,
     /// Torus: distance from the centre to the tube's centre line.
@@ -55,13 +69,26 @@ pub struct SpaceSpec {
     pub half_width: Option<f64>,
 }
 
-/// `[robot]`: a ball (disc) robot.
+/// `[robot]`: a ball (disc) robot on the plane and surfaces, a rigid body of shapes in
+/// `se2`/`se3`.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobotSpec {
-    /// Radius of the robot (0 for a point).
+    /// Radius of the ball robot (0 for a point); plane and surfaces.
     #[serde(default)]
     pub radius: f64,
+    /// The rigid body's shapes in its own frame (`[[robot.shapes]]`); `se2`/`se3`.
+    #[serde(default)]
+    pub shapes: Vec<PlacedShape>,
+}
+
+/// `[world]`: obstacles imported from other files (rigid bodies).
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorldSpec {
+    /// A MoveIt planning-scene YAML (collision objects with primitives and poses),
+    /// relative to the problem file.
+    pub moveit_scene: Option<PathBuf>,
 }
 
 /// One `[[obstacles]]` entry: exactly one of the shapes.
@@ -108,6 +135,10 @@ pub enum AnyProblem {
     Mobius(Problem<Mobius>),
     /// On the Klein bottle.
     Klein(Problem<Klein>),
+    /// A rigid body in the plane.
+    Se2(Problem<Se2>),
+    /// A rigid body in space.
+    Se3(Problem<Se3>),
 }
 
 impl AnyProblem {
@@ -178,7 +209,12 @@ pub fn parse_problem(text: &str, origin: &Path) -> Result<LoadedProblem> {
         message: e.to_string().trim_end().to_string(),
     })?;
     let expect = file.expect.clone();
-    let problem = build(file)?;
+    // Mesh files and scenes are named relative to the problem file.
+    let base = origin
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let problem = build(file, base)?;
     Ok(LoadedProblem {
         problem,
         expect,
@@ -190,7 +226,7 @@ fn invalid(message: String) -> Error {
     Error::InvalidProblem { message }
 }
 
-fn build(file: ProblemFile) -> Result<AnyProblem> {
+fn build(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
     let r = file.robot.radius;
     if !(r.is_finite() && r >= 0.0) {
         return Err(invalid(format!(
@@ -205,6 +241,8 @@ fn build(file: ProblemFile) -> Result<AnyProblem> {
         "torus" => &["major_radius", "minor_radius"],
         "mobius" => &["radius", "half_width"],
         "klein" => &[],
+        "se2" => &["bounds", "height", "rotation_weight"],
+        "se3" => &["bounds", "rotation_weight"],
         _ => {
             return Err(Error::UnknownSpace {
                 kind: kind.into(),
@@ -218,6 +256,8 @@ fn build(file: ProblemFile) -> Result<AnyProblem> {
         ("major_radius", spec.major_radius.is_some()),
         ("minor_radius", spec.minor_radius.is_some()),
         ("half_width", spec.half_width.is_some()),
+        ("height", spec.height.is_some()),
+        ("rotation_weight", spec.rotation_weight.is_some()),
     ];
     for (key, present) in given {
         if present && !allowed.contains(&key) {
@@ -231,12 +271,34 @@ fn build(file: ProblemFile) -> Result<AnyProblem> {
             )));
         }
     }
+    let rigid = matches!(kind, "se2" | "se3");
+    if rigid {
+        if file.robot.radius != 0.0 {
+            return Err(invalid(format!(
+                "robot.radius is for the plane and surfaces; a {kind} robot is a list of [[robot.shapes]]"
+            )));
+        }
+        return build_rigid(file, base);
+    }
+    if !file.robot.shapes.is_empty() {
+        return Err(invalid(format!(
+            "robot.shapes is for se2/se3; a {kind} robot is a ball: robot.radius"
+        )));
+    }
+    if file.world.moveit_scene.is_some() {
+        return Err(invalid(format!(
+            "world.moveit_scene is for se2/se3, not a {kind} space"
+        )));
+    }
+    if file.planner.motion == MotionCheck::Continuous {
+        return Err(invalid(format!(
+            "planner.motion = \"continuous\" is for se2/se3; a {kind} space checks motions discretely"
+        )));
+    }
     match kind {
         "plane" => {
-            let bounds = spec.bounds.ok_or_else(|| {
-                invalid("a plane needs space.bounds = [[x_min, x_max], [y_min, y_max]]".into())
-            })?;
-            let space = Plane::new(bounds)?;
+            let bounds = bounds_of(kind, spec.bounds.as_deref(), 2)?;
+            let space = Plane::new([bounds[0], bounds[1]])?;
             let world = plane_world(&file.obstacles, r)?;
             finish(file, space, world).map(AnyProblem::Plane)
         }
@@ -319,6 +381,77 @@ fn rename_state(e: Error, what: &str) -> Error {
     }
 }
 
+fn bounds_of(kind: &str, bounds: Option<&[[f64; 2]]>, axes: usize) -> Result<Vec<[f64; 2]>> {
+    let example = if axes == 2 {
+        "[[x_min, x_max], [y_min, y_max]]"
+    } else {
+        "[[x_min, x_max], [y_min, y_max], [z_min, z_max]]"
+    };
+    match bounds {
+        None => Err(invalid(format!("a {kind} space needs space.bounds = {example}"))),
+        Some(b) if b.len() != axes => Err(invalid(format!(
+            "space.bounds of a {kind} space has {} axes, need {axes}: {example}",
+            b.len()
+        ))),
+        Some(b) => Ok(b.to_vec()),
+    }
+}
+
+/// Read `[[obstacles]]` tables as `T` (the space kind decides which type).
+fn obstacle_tables<T: serde::de::DeserializeOwned>(tables: &[toml::Table]) -> Result<Vec<T>> {
+    tables
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            T::deserialize(toml::Value::Table(t.clone()))
+                .map_err(|e| invalid(format!("obstacles[{i}]: {}", e.to_string().trim_end())))
+        })
+        .collect()
+}
+
+fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
+    let kind = file.space.kind.as_str();
+    if file.robot.shapes.is_empty() {
+        return Err(invalid(format!(
+            "a {kind} robot needs at least one [[robot.shapes]] (e.g. type = \"box\", size = [1, 0.5, 0.2])"
+        )));
+    }
+    let body = Arc::new(Body::from_specs(&file.robot.shapes, base)?);
+    let mut obstacles: Vec<PlacedShape> = obstacle_tables(&file.obstacles)?;
+    if let Some(scene) = &file.world.moveit_scene {
+        let scene = crate::io::load_moveit_scene(&base.join(scene))?;
+        obstacles.extend(scene.obstacles);
+    }
+    let world = Arc::new(World::from_specs(&obstacles, base)?);
+    let weight = file.space.rotation_weight.unwrap_or_else(|| body.reach());
+    let continuous = file.planner.motion == MotionCheck::Continuous;
+    if kind == "se2" {
+        let b = bounds_of(kind, file.space.bounds.as_deref(), 2)?;
+        let space = Se2::new([b[0], b[1]], file.space.height.unwrap_or(0.0), weight)?;
+        let validity = RigidValidity::se2(&space, body, world);
+        let resolution = file.planner.resolution * space.maximum_extent();
+        let motion = ContinuousMotion::new(validity.clone(), resolution);
+        let problem = finish(file, space, validity)?;
+        Ok(AnyProblem::Se2(if continuous {
+            problem.with_motion(motion)
+        } else {
+            problem
+        }))
+    } else {
+        let b = bounds_of(kind, file.space.bounds.as_deref(), 3)?;
+        let space = Se3::new([b[0], b[1], b[2]], weight)?;
+        let validity = RigidValidity::se3(&space, body, world);
+        let resolution = file.planner.resolution * space.maximum_extent();
+        let motion = ContinuousMotion::new(validity.clone(), resolution);
+        let problem = finish(file, space, validity)?;
+        Ok(AnyProblem::Se3(if continuous {
+            problem.with_motion(motion)
+        } else {
+            problem
+        }))
+    }
+}
+
 fn one_shape(i: usize, o: &ObstacleSpec) -> Result<()> {
     let n = [o.circle.is_some(), o.polygon.is_some(), o.ball.is_some()]
         .iter()
@@ -332,7 +465,8 @@ fn one_shape(i: usize, o: &ObstacleSpec) -> Result<()> {
     Ok(())
 }
 
-fn plane_world(obstacles: &[ObstacleSpec], robot_radius: f64) -> Result<PlaneObstacles> {
+fn plane_world(tables: &[toml::Table], robot_radius: f64) -> Result<PlaneObstacles> {
+    let obstacles: Vec<ObstacleSpec> = obstacle_tables(tables)?;
     let mut world = PlaneObstacles {
         robot_radius,
         ..Default::default()
@@ -359,10 +493,11 @@ fn plane_world(obstacles: &[ObstacleSpec], robot_radius: f64) -> Result<PlaneObs
 }
 
 fn surface_world<S: StateSpace>(
-    obstacles: &[ObstacleSpec],
+    tables: &[toml::Table],
     robot_radius: f64,
     space: S,
 ) -> Result<SurfaceObstacles<S>> {
+    let obstacles: Vec<ObstacleSpec> = obstacle_tables(tables)?;
     let mut balls = Vec::new();
     for (i, o) in obstacles.iter().enumerate() {
         one_shape(i, o)?;

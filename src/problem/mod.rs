@@ -3,5 +3,5 @@
 mod params;
 mod planning_problem;
 
-pub use params::PlannerParams;
+pub use params::{MotionCheck, PlannerParams};
 pub use planning_problem::{Path, Problem};

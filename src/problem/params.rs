@@ -43,11 +43,25 @@ pub struct PlannerParams {
     pub time_limit: Option<f64>,
     /// Cap on estimator iterations (none when absent).
     pub max_iterations: Option<u64>,
+    /// How segments are checked: `"discrete"` (states at `resolution`, bisection order)
+    /// or `"continuous"` (a swept-volume check of the body's motion; `se2`/`se3` only).
+    pub motion: MotionCheck,
     /// Motion-check resolution, as a fraction of the space's maximum extent.
     pub resolution: f64,
     /// Largest perturbation of the optimizer's perturb pass, as a fraction of the space's
     /// maximum extent.
     pub perturb_fraction: f64,
+}
+
+/// The kind of motion check a problem uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotionCheck {
+    /// States along the segment at the resolution, in bisection order.
+    #[default]
+    Discrete,
+    /// The body's swept motion against the world (rigid bodies).
+    Continuous,
 }
 
 impl Default for PlannerParams {
@@ -64,6 +78,7 @@ impl Default for PlannerParams {
             equivalence: Equivalence::Symmetric,
             time_limit: Some(30.0),
             max_iterations: None,
+            motion: MotionCheck::Discrete,
             resolution: 0.01,
             perturb_fraction: 0.02,
         }

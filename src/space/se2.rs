@@ -118,7 +118,7 @@ pub(crate) fn wrap_pi(a: f64) -> f64 {
         return a;
     }
     let w = (a + PI).rem_euclid(TAU) - PI;
-    if w >= PI || w < -PI { -PI } else { w }
+    if (-PI..PI).contains(&w) { w } else { -PI }
 }
 
 /// A point in a ball of `radius` around `center` in `n ≤ 3` dimensions, at random.
@@ -210,6 +210,10 @@ impl StateSpace for Se2 {
 
     fn embed(&self, s: &Se2State) -> [f64; 3] {
         [s[0], s[1], self.height]
+    }
+
+    fn position(&self, s: &Se2State) -> Option<[f64; 3]> {
+        Some(self.embed(s))
     }
 
     fn coordinates(&self, s: &Se2State) -> Vec<f64> {

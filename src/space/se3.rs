@@ -164,6 +164,10 @@ impl StateSpace for Se3 {
         [s[0], s[1], s[2]]
     }
 
+    fn position(&self, s: &Se3State) -> Option<[f64; 3]> {
+        Some(self.embed(s))
+    }
+
     fn coordinates(&self, s: &Se3State) -> Vec<f64> {
         s.to_vec()
     }

@@ -60,6 +60,14 @@ pub trait StateSpace: Send + Sync {
     /// The state's point in 3-D, for display and for 3-D obstacles on surfaces.
     fn embed(&self, state: &Self::State) -> [f64; 3];
 
+    /// Where a rigid body is (its origin), for spaces whose states are poses; `None` for
+    /// the others. The optimizer's locality test measures how far an edit moves the path
+    /// by this position when there is one: turning on the spot is never "jumping to
+    /// another mode", while a shortcut past the far side of an obstacle is.
+    fn position(&self, _state: &Self::State) -> Option<[f64; 3]> {
+        None
+    }
+
     /// The state's coordinates, as written in problem and result files.
     fn coordinates(&self, state: &Self::State) -> Vec<f64>;
 

@@ -30,8 +30,8 @@ use crate::space::{Se2, Se2State, Se3, Se3State, StateSpace};
 /// let world = Arc::new(World::from_specs(&[foil], Path::new(".")).unwrap());
 /// let se2 = Se2::new([[0.0, 10.0], [0.0, 10.0]], 0.0, 0.1).unwrap();
 /// let v = RigidValidity::se2(&se2, body, world);
-/// let (a, b) = ([1.0, 5.0, 0.0], [9.0, 5.0, 0.0]);
-/// // Checks every 0.5 step over the foil; the sweep does not.
+/// let (a, b) = ([1.25, 5.0, 0.0], [9.25, 5.0, 0.0]);
+/// // Checks every 0.5 (at x = 4.75, 5.25, ...) step over the foil; the sweep does not.
 /// assert!(MotionValidator::new(0.5).check(&se2, &v, &a, &b));
 /// let continuous = ContinuousMotion::new(v.clone(), 0.5);
 /// assert!(!continuous.check(&se2, &v, &a, &b));

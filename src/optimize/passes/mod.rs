@@ -105,6 +105,9 @@ pub fn within_deviation<S: crate::space::StateSpace>(
     let step = max_deviation / 2.0;
     let a = crate::modes::densify(space, old, step);
     let b = crate::modes::densify(space, new, step);
+    if let (Some(pa), Some(pb)) = (positions(space, &a), positions(space, &b)) {
+        return position_hausdorff(&pa, &pb, max_deviation) <= max_deviation;
+    }
     // A monotone walk bounds the distance from above in linear time; most accepted edits
     // are gentle deformations that it settles, leaving the quadratic exact test to the
     // doubtful ones.
@@ -113,6 +116,32 @@ pub fn within_deviation<S: crate::space::StateSpace>(
     }
     let kind = crate::modes::Equivalence::Symmetric;
     crate::modes::hausdorff(space, &a, &b, kind, max_deviation) <= max_deviation
+}
+
+/// The positions of a rigid body along a path (`None` for spaces without positions).
+fn positions<S: crate::space::StateSpace>(space: &S, path: &[S::State]) -> Option<Vec<[f64; 3]>> {
+    path.iter().map(|s| space.position(s)).collect()
+}
+
+/// Symmetric Hausdorff distance between two point sequences in R^3, exact below `cutoff`.
+fn position_hausdorff(a: &[[f64; 3]], b: &[[f64; 3]], cutoff: f64) -> f64 {
+    let directed = |a: &[[f64; 3]], b: &[[f64; 3]]| {
+        let mut worst = 0.0f64;
+        for p in a {
+            let best = b
+                .iter()
+                .map(|q| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2))
+                .fold(f64::INFINITY, f64::min)
+                .sqrt();
+            worst = worst.max(best);
+            if worst > cutoff {
+                break;
+            }
+        }
+        worst
+    };
+    let ab = directed(a, b);
+    if ab > cutoff { ab } else { ab.max(directed(b, a)) }
 }
 
 pub(crate) fn on_check_grid<S: crate::space::StateSpace>(
