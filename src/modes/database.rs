@@ -142,3 +142,63 @@ impl<S: StateSpace> ModeDatabase<S> {
         self.modes.push(Mode::new(problem, id, path, self.step));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::optimize::Simplifier;
+    use crate::problem::PlannerParams;
+    use crate::space::Plane;
+    use crate::validity::{Circle, PlaneObstacles};
+    use rand::SeedableRng;
+
+    fn disc() -> Problem<Plane> {
+        let world = PlaneObstacles {
+            circles: vec![Circle {
+                center: [5.0, 5.0],
+                radius: 1.5,
+            }],
+            ..Default::default()
+        };
+        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+        Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], PlannerParams::default())
+            .unwrap()
+    }
+
+    #[test]
+    fn equivalent_proposals_merge_and_the_cheaper_stays() {
+        let p = disc();
+        let opt = Simplifier::default();
+        let mut db = ModeDatabase::new(&p);
+        db.propose(&p, &opt, vec![[1.0, 5.0], [5.0, 7.0], [9.0, 5.0]]);
+        db.propose(&p, &opt, vec![[1.0, 5.0], [5.0, 7.1], [9.0, 5.0]]);
+        assert_eq!(db.modes().len(), 1, "two paths above the disc are one mode");
+        assert_eq!(db.merges(), 1);
+        db.propose(&p, &opt, vec![[1.0, 5.0], [5.0, 3.0], [9.0, 5.0]]);
+        assert_eq!(db.modes().len(), 2, "below the disc is another mode");
+        // Invalid proposals are ignored.
+        db.propose(&p, &opt, vec![[1.0, 5.0], [9.0, 5.0]]);
+        assert_eq!(db.modes().len(), 2);
+    }
+
+    #[test]
+    fn steps_converge_every_mode() {
+        let p = disc();
+        let opt = Simplifier::default();
+        let mut db = ModeDatabase::new(&p);
+        db.propose(&p, &opt, vec![[1.0, 5.0], [2.0, 9.0], [8.0, 9.0], [9.0, 5.0]]);
+        db.propose(&p, &opt, vec![[1.0, 5.0], [2.0, 1.0], [8.0, 1.0], [9.0, 5.0]]);
+        let mut rng = PlannerRng::seed_from_u64(3);
+        let mut steps = 0;
+        while db.step(&p, &opt, &mut rng) {
+            steps += 1;
+            assert!(steps < 1000, "no convergence");
+        }
+        assert!(db.all_converged());
+        let shortest = 2.0 * (16.0f64 - 2.25).sqrt()
+            + 1.5 * (std::f64::consts::PI - 2.0 * (1.5f64 / 4.0).acos());
+        for m in db.modes() {
+            assert!(m.cost < shortest * 1.01, "cost {} vs {shortest}", m.cost);
+        }
+    }
+}
