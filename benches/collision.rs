@@ -9,7 +9,8 @@
 //!   checks of a box body near / across a wall with windows, at the default resolution
 //!   (acceptance: the continuous check costs ≤ 3× the discrete one).
 //!
-//! Run with `cargo bench --bench collision`.
+//! Run with `cargo bench --bench collision` (add `--features rapier` for rapier's broad
+//! phase next to parry's).
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use pathmodes::collision::{Body, BroadPhaseKind, PlacedShape, PoseSpec, ShapeSpec, World};
@@ -24,8 +25,10 @@ use std::sync::Arc;
 
 const STATES: usize = 4096;
 const SEGMENTS: usize = 512;
-const KINDS: [(BroadPhaseKind, &str); 2] = [
+/// The broad phases to compare: rapier's only with `--features rapier`.
+const KINDS: &[(BroadPhaseKind, &str)] = &[
     (BroadPhaseKind::Parry, "parry"),
+    #[cfg(feature = "rapier")]
     (BroadPhaseKind::Rapier, "rapier"),
 ];
 
@@ -101,6 +104,9 @@ fn bench_states(c: &mut Criterion) {
     let (file, scale) = mesh_file();
     let hull = PlacedShape::new(ShapeSpec::ConvexMesh { file, scale }, PoseSpec::default());
     let hull_body = Body::from_specs(&[hull], here).expect("hull body");
+    if let Some(h) = hull_body.parts()[0].shape.as_convex_polyhedron() {
+        eprintln!("convex mesh body: a hull of {} vertices", h.points().len());
+    }
     let mut group = c.benchmark_group("state");
     group.throughput(Throughput::Elements(STATES as u64));
     for (name, body) in [
@@ -110,7 +116,7 @@ fn bench_states(c: &mut Criterion) {
         let body = Arc::new(body);
         let space = Se3::new([[0.0, 10.0]; 3], body.reach()).expect("space");
         let samples = states(&space, 2);
-        for (kind, kind_name) in KINDS {
+        for &(kind, kind_name) in KINDS {
             let world = World::from_specs_with(&obstacles, here, kind).expect("world");
             let v = RigidValidity::se3(&space, body.clone(), Arc::new(world));
             let free = samples.iter().filter(|s| v.is_valid(*s)).count();
@@ -166,8 +172,9 @@ fn bench_motion(c: &mut Criterion) {
     let resolution = params.resolution * space.maximum_extent();
     let delta = params.delta_fraction * space.maximum_extent();
     let wall = window_wall();
-    // Segments of length up to Δ from free states: anywhere near the wall, or crossing
-    // it (through a window or into the wall).
+    // Segments of length up to Δ from free states: anywhere near the wall ("near"), or
+    // crossing it (through a window or into the wall: "crossing"); and segments of up to
+    // two resolutions near the wall, as the optimizer makes them ("short").
     let mut rng = PlannerRng::seed_from_u64(3);
     let probe = RigidValidity::se3(
         &space,
@@ -181,12 +188,14 @@ fn bench_motion(c: &mut Criterion) {
         ("near", Vec::new()),
         ("crossing", Vec::new()),
         ("windows", Vec::new()),
+        ("short", Vec::new()),
     ];
     for (set, segments) in sets.iter_mut() {
         while segments.len() < SEGMENTS {
             let mut a = space.sample_uniform(&mut rng);
             match *set {
                 "near" => a[0] = rng.random_range(3.5..6.5),
+                "short" => a[0] = rng.random_range(4.3..5.7),
                 "crossing" => a[0] = rng.random_range(4.0..4.6),
                 _ => {
                     let turned =
@@ -202,8 +211,13 @@ fn bench_motion(c: &mut Criterion) {
             if !probe.is_valid(&a) {
                 continue;
             }
-            let b = space.sample_near(&a, delta, &mut rng);
-            if *set != "near" && b[0] < 5.4 {
+            let reach = if *set == "short" {
+                2.0 * resolution
+            } else {
+                delta
+            };
+            let b = space.sample_near(&a, reach, &mut rng);
+            if (*set == "crossing" || *set == "windows") && b[0] < 5.4 {
                 continue;
             }
             segments.push((a, b));
@@ -211,7 +225,7 @@ fn bench_motion(c: &mut Criterion) {
     }
     let mut group = c.benchmark_group("motion");
     group.throughput(Throughput::Elements(SEGMENTS as u64));
-    for (kind, kind_name) in KINDS {
+    for &(kind, kind_name) in KINDS {
         let world = Arc::new(World::from_specs_with(&wall, here, kind).expect("wall"));
         let v = RigidValidity::se3(&space, body.clone(), world);
         let discrete = MotionValidator::new(resolution);

@@ -1,12 +1,14 @@
 //! The broad phase of a static [`World`](super::World): which obstacles have a bounding
-//! box that overlaps a query box. Two implementations of the same question, so that they
-//! can be measured against each other (see `docs/collision.md`).
+//! box that overlaps a query box. parry3d's own BVH by default; rapier3d's broad phase
+//! with the cargo feature `rapier`, so that the two can be measured against each other
+//! (see `docs/collision.md`).
 
 use parry3d::bounding_volume::{Aabb, BoundingVolume};
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
+use parry3d::shape::SharedShape;
+#[cfg(feature = "rapier")]
 use rapier3d::prelude::{
     BroadPhaseBvh, ColliderBuilder, ColliderSet, IntegrationParameters, QueryFilter, RigidBodySet,
-    SharedShape,
 };
 
 /// Which bounding-volume hierarchy answers the broad phase.
@@ -22,16 +24,19 @@ pub enum BroadPhaseKind {
     #[default]
     Parry,
     /// A rapier3d `ColliderSet` with its `BroadPhaseBvh`, queried through rapier's
-    /// `QueryPipeline`.
+    /// `QueryPipeline` (cargo feature `rapier`).
+    #[cfg(feature = "rapier")]
     Rapier,
 }
 
 /// A built broad phase.
 pub(crate) enum BroadPhase {
     Parry(Bvh),
+    #[cfg(feature = "rapier")]
     Rapier(Box<RapierScene>),
 }
 
+#[cfg(feature = "rapier")]
 pub(crate) struct RapierScene {
     colliders: ColliderSet,
     bodies: RigidBodySet,
@@ -40,6 +45,7 @@ pub(crate) struct RapierScene {
 
 impl BroadPhase {
     /// A broad phase over obstacles with these shapes, poses and boxes.
+    #[cfg_attr(not(feature = "rapier"), allow(unused_variables))]
     pub(crate) fn build(
         kind: BroadPhaseKind,
         obstacles: &[(SharedShape, parry3d::math::Pose)],
@@ -49,6 +55,7 @@ impl BroadPhase {
             BroadPhaseKind::Parry => {
                 BroadPhase::Parry(Bvh::from_leaves(BvhBuildStrategy::default(), aabbs))
             }
+            #[cfg(feature = "rapier")]
             BroadPhaseKind::Rapier => {
                 let mut colliders = ColliderSet::new();
                 let mut broad_phase = BroadPhaseBvh::new();
@@ -83,6 +90,7 @@ impl BroadPhase {
                 }
                 false
             }
+            #[cfg(feature = "rapier")]
             BroadPhase::Rapier(scene) => {
                 let dispatcher = parry3d::query::DefaultQueryDispatcher;
                 let pipeline = scene.broad_phase.as_query_pipeline(

@@ -156,7 +156,7 @@ impl World {
     /// The index of an obstacle that the moving shape of `sweep` touches at some time in
     /// `[0, 1]`, if any.
     ///
-    /// The time interval is bisected (at most [`SWEEP_DEPTH`] times) while the sweep's
+    /// The time interval is bisected (at most 5 times) while the sweep's
     /// hull over a piece touches a convex obstacle; a piece whose hull touches nothing is
     /// free, and a piece still touching at the deepest level — or any piece near a
     /// non-convex obstacle — is settled by parry's exact `cast_shapes_nonlinear`. A pure
@@ -212,5 +212,6 @@ impl World {
     }
 }
 
-/// How many times [`World::first_sweep_hit`] bisects a motion before it casts.
-pub const SWEEP_DEPTH: u32 = 5;
+/// How many times [`World::first_sweep_hit`] bisects a motion before it casts (5 was
+/// fastest on the window-wall benchmark, see `docs/collision.md`).
+const SWEEP_DEPTH: u32 = 5;

@@ -19,6 +19,8 @@ pub struct Mode<S: StateSpace> {
     pub stable: u32,
     /// Whether `stable` has reached N_E.
     pub converged: bool,
+    /// Cost when the current run of stable iterations began.
+    pub(crate) anchor_cost: f64,
     /// The path densified for Hausdorff tests.
     pub(crate) dense: Vec<S::State>,
 }
@@ -35,6 +37,7 @@ impl<S: StateSpace> Mode<S> {
             iterations: 0,
             stable: 0,
             converged: false,
+            anchor_cost: cost,
             dense,
         }
     }
@@ -49,10 +52,13 @@ impl<S: StateSpace> Mode<S> {
         n_e: u32,
     ) {
         let cost = problem.path_cost(&path);
-        if (self.cost - cost).abs() <= epsilon_e {
+        // Stable while the cost stays within ε_E of where the stable run began: an
+        // optimizer that creeps by slightly less than ε_E per iteration is still moving.
+        if (self.anchor_cost - cost).abs() <= epsilon_e {
             self.stable += 1;
         } else {
             self.stable = 0;
+            self.anchor_cost = cost;
         }
         self.iterations += 1;
         self.converged = self.stable >= n_e;

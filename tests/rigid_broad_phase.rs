@@ -1,0 +1,116 @@
+//! The broad phases never drop a contact (against brute force over every obstacle), and
+//! agree with each other; an ignored timing harness compares them (docs/collision.md):
+//! `cargo test --release --features rapier --test rigid_broad_phase -- --ignored --nocapture`.
+
+use parry3d::query;
+use pathmodes::collision::{Body, BroadPhaseKind, PlacedShape, PoseSpec, ShapeSpec, World};
+use pathmodes::prelude::*;
+use pathmodes::space::{PlannerRng, Se3, Se3State};
+use pathmodes::validity::RigidValidity;
+use rand::{RngExt, SeedableRng};
+use std::path::Path;
+use std::sync::Arc;
+
+const KINDS: &[BroadPhaseKind] = &[
+    BroadPhaseKind::Parry,
+    #[cfg(feature = "rapier")]
+    BroadPhaseKind::Rapier,
+];
+
+/// `n` random boxes in a cube sized for the density of 100 boxes in 10 m.
+fn boxes(n: usize, rng: &mut PlannerRng) -> (Vec<PlacedShape>, f64) {
+    let side = 10.0 * (n as f64 / 100.0).cbrt();
+    let specs = (0..n)
+        .map(|_| {
+            let half_extents = [0, 1, 2].map(|_| rng.random_range(0.1..0.6));
+            let pose = PoseSpec {
+                xyz: [0, 1, 2].map(|_| rng.random_range(0.0..side)),
+                rpy: Some([0, 1, 2].map(|_| rng.random_range(-3.0..3.0))),
+                quat_xyzw: None,
+            };
+            PlacedShape::new(ShapeSpec::Box { half_extents }, pose)
+        })
+        .collect();
+    (specs, side)
+}
+
+fn box_body() -> Arc<Body> {
+    let spec = PlacedShape::new(
+        ShapeSpec::Box {
+            half_extents: [0.3, 0.15, 0.1],
+        },
+        PoseSpec::default(),
+    );
+    Arc::new(Body::from_specs(&[spec], Path::new(".")).unwrap())
+}
+
+fn brute_force(body: &Body, world: &World, v: &RigidValidity, s: &Se3State) -> bool {
+    let pose = v.pose_se3(s).to_parry();
+    body.parts().iter().all(|p| {
+        let at = pose * p.pose;
+        world.obstacles().iter().all(|o| {
+            !query::intersection_test(&at, &*p.shape, &o.pose, &*o.shape)
+                .unwrap()
+                .intersecting
+        })
+    })
+}
+
+#[test]
+fn broad_phases_agree_with_brute_force() {
+    let mut rng = PlannerRng::seed_from_u64(9);
+    let (specs, side) = boxes(300, &mut rng);
+    let body = box_body();
+    let space = Se3::new([[0.0, side]; 3], body.reach()).unwrap();
+    for &kind in KINDS {
+        let world = Arc::new(World::from_specs_with(&specs, Path::new("."), kind).unwrap());
+        let v = RigidValidity::se3(&space, body.clone(), world.clone());
+        let mut rng = PlannerRng::seed_from_u64(10);
+        let mut blocked = 0;
+        for _ in 0..3000 {
+            let s = space.sample_uniform(&mut rng);
+            let expected = brute_force(&body, &world, &v, &s);
+            assert_eq!(v.is_valid(&s), expected, "{kind:?} at {s:?}");
+            blocked += !expected as usize;
+        }
+        assert!(blocked > 100, "{blocked} blocked: a poor test world");
+    }
+}
+
+/// Best-of-200 time per state check with the broad phases interleaved (A B A B ...), so
+/// that load from other processes hits both alike.
+#[test]
+#[ignore]
+fn time_the_broad_phases() {
+    for n in [100, 1000, 10_000] {
+        let mut rng = PlannerRng::seed_from_u64(1);
+        let (specs, side) = boxes(n, &mut rng);
+        let body = box_body();
+        let space = Se3::new([[0.0, side]; 3], body.reach()).unwrap();
+        let states: Vec<_> = (0..4096).map(|_| space.sample_uniform(&mut rng)).collect();
+        let checkers: Vec<_> = KINDS
+            .iter()
+            .map(|&kind| {
+                let t = std::time::Instant::now();
+                let world = World::from_specs_with(&specs, Path::new("."), kind).unwrap();
+                let build = t.elapsed();
+                (
+                    kind,
+                    build,
+                    RigidValidity::se3(&space, body.clone(), Arc::new(world)),
+                )
+            })
+            .collect();
+        let mut best = vec![f64::INFINITY; checkers.len()];
+        for _ in 0..200 {
+            for (k, (_, _, v)) in checkers.iter().enumerate() {
+                let t = std::time::Instant::now();
+                std::hint::black_box(states.iter().filter(|s| v.is_valid(*s)).count());
+                best[k] = best[k].min(t.elapsed().as_secs_f64() / states.len() as f64 * 1e9);
+            }
+        }
+        for ((kind, build, _), ns) in checkers.iter().zip(best) {
+            println!("{n} boxes, {kind:?}: {ns:.1} ns per state check (built in {build:?})");
+        }
+    }
+}
