@@ -179,15 +179,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
         if visible.len() >= 2 {
             let (v1, v2) = (visible[0].0, visible[1].0);
             if self.graph.find_edge(v1, v2).is_none() {
-                if problem.check_motion(&self.graph[v1].clone(), &self.graph[v2].clone()) {
-                    self.add_edge(problem, v1, v2);
-                    self.propose(problem, v1, proposals);
-                } else {
-                    let n = self.add_vertex(q);
-                    self.add_edge(problem, n, v1);
-                    self.add_edge(problem, n, v2);
-                    self.propose(problem, n, proposals);
-                }
+                self.join(problem, q, v1, v2, proposals);
                 return Rule::Interface;
             }
         }
@@ -212,19 +204,32 @@ impl<S: StateSpace> SparseRoadmap<S> {
             let through_q = dv + dw;
             let roadmap = self.graph_distance(problem, v, w);
             if roadmap > self.stretch * through_q {
-                if problem.check_motion(&self.graph[v].clone(), &self.graph[w].clone()) {
-                    self.add_edge(problem, v, w);
-                    self.propose(problem, v, proposals);
-                } else {
-                    let n = self.add_vertex(q);
-                    self.add_edge(problem, n, v);
-                    self.add_edge(problem, n, w);
-                    self.propose(problem, n, proposals);
-                }
+                self.join(problem, q, v, w, proposals);
                 return true;
             }
         }
         false
+    }
+
+    /// Join guards `a` and `b`, both visible from the sample `q`: by the edge `a–b` when
+    /// it is free, else through `q` as a new vertex; then propose the new path.
+    fn join(
+        &mut self,
+        problem: &Problem<S>,
+        q: S::State,
+        a: NodeIndex,
+        b: NodeIndex,
+        proposals: &mut Vec<Vec<S::State>>,
+    ) {
+        if problem.check_motion(&self.graph[a], &self.graph[b]) {
+            self.add_edge(problem, a, b);
+            self.propose(problem, a, proposals);
+        } else {
+            let n = self.add_vertex(q);
+            self.add_edge(problem, n, a);
+            self.add_edge(problem, n, b);
+            self.propose(problem, n, proposals);
+        }
     }
 
     /// Guards within Δ of `q` with a free segment to it, nearest first.
