@@ -56,3 +56,35 @@ fn sphere_paths_around_the_minus_x_hole_slide_to_the_plus_x_hole() {
         assert!(cost < 2.8, "cost {cost}");
     }
 }
+
+/// The Klein bottle has ever longer classes of paths; with a bound on the length ratio the
+/// reported set is the same in every run: four modes, each the straight line from the
+/// start to an image of the goal in the universal cover (start (0.7625, 3.8258), goal
+/// (2.7789, 0): images at u + kπ, with v ↦ π − v for odd k, v + 2πm).
+#[test]
+fn klein_modes_within_four_times_the_shortest_are_the_same_four_every_run() {
+    let file = common::root().join("worlds/klein.toml");
+    let mut costs = Vec::new();
+    for seed in [1, 2, 3] {
+        let AnyProblem::Klein(mut p) = load_problem(&file).unwrap().problem else {
+            panic!("worlds/klein.toml is a Klein bottle problem")
+        };
+        p.params.seed = seed;
+        p.params.max_cost_ratio = Some(4.0);
+        let e = pathmodes::Estimator::new(&p).run();
+        let c: Vec<f64> = e.modes.iter().map(|m| m.cost).collect();
+        assert!(c.iter().all(|&x| x <= 4.0 * c[0]), "{c:?}");
+        costs.push(c);
+    }
+    for c in &costs {
+        assert_eq!(c.len(), 4, "{costs:?}");
+        for (a, b) in c.iter().zip(&costs[0]) {
+            assert!((a - b).abs() < 0.01, "{costs:?}");
+        }
+    }
+    // Straight lines to the images at (Δu, Δv) = (2.0164 − π, π − 3.8258),
+    // (2.0164, 2π − 3.8258), (2.0164, −3.8258), (2.0164 + π, π − 3.8258).
+    for (found, expected) in costs[0].iter().zip([1.3169, 3.1788, 4.3247, 5.2032]) {
+        assert!((found - expected).abs() < 0.005, "{found} vs {expected}");
+    }
+}

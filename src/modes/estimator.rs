@@ -92,8 +92,13 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             database.step(problem, &*self.optimizer, &mut pick_rng);
             iterations += 1;
         };
+        let mut modes = database.into_modes();
+        if let (Some(ratio), Some(best)) = (params.max_cost_ratio, modes.first()) {
+            let bound = ratio * best.cost;
+            modes.retain(|m| m.cost <= bound);
+        }
         Estimate {
-            modes: database.into_modes(),
+            modes,
             termination,
             time_s: started.elapsed().as_secs_f64(),
             roadmap: roadmap.stats(),

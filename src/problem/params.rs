@@ -37,8 +37,18 @@ pub struct PlannerParams {
     /// more (an extension of the paper: it makes the modes found independent of the order
     /// in which the roadmap grew).
     pub final_sweep: bool,
+    /// Report only modes at most this many times as long as the shortest one (none when
+    /// absent). Surfaces such as the torus and the Klein bottle have infinitely many
+    /// classes of ever longer paths; which of the long ones the roadmap proposes is
+    /// chance, so a bound makes the reported set reproducible.
+    pub max_cost_ratio: Option<f64>,
     /// How paths are compared for equivalence (symmetric Hausdorff by default).
     pub equivalence: Equivalence,
+    /// What the equivalence test measures for rigid bodies: `"position"` (the default)
+    /// compares the body's origin positions along the two paths, `"state"` the states in
+    /// the space's metric (position and weighted rotation). Spaces without positions
+    /// (the surfaces) always use the state metric.
+    pub mode_distance: ModeDistance,
     /// Wall-clock limit in seconds (none when absent).
     pub time_limit: Option<f64>,
     /// Cap on estimator iterations (none when absent).
@@ -51,6 +61,19 @@ pub struct PlannerParams {
     /// Largest perturbation of the optimizer's perturb pass, as a fraction of the space's
     /// maximum extent.
     pub perturb_fraction: f64,
+}
+
+/// What two paths of a rigid body are compared by (see [`PlannerParams::mode_distance`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModeDistance {
+    /// The body's origin positions: paths that go the same way through the world but
+    /// turn the body differently (a heading excursion, a whole turn of 2π) are one mode.
+    #[default]
+    Position,
+    /// The states in the space's metric: different windings of the body's rotation are
+    /// different modes.
+    State,
 }
 
 /// The kind of motion check a problem uses.
@@ -75,7 +98,9 @@ impl Default for PlannerParams {
             epsilon_e: 0.01,
             n_e: 10,
             final_sweep: true,
+            max_cost_ratio: None,
             equivalence: Equivalence::Symmetric,
+            mode_distance: ModeDistance::Position,
             time_limit: Some(30.0),
             max_iterations: None,
             motion: MotionCheck::Discrete,
@@ -127,6 +152,13 @@ impl PlannerParams {
                 message: format!(
                     "planner.time_limit must be a positive number of seconds, got {t}"
                 ),
+            });
+        }
+        if let Some(r) = self.max_cost_ratio
+            && !(r.is_finite() && r >= 1.0)
+        {
+            return Err(Error::InvalidProblem {
+                message: format!("planner.max_cost_ratio must be a number ≥ 1, got {r}"),
             });
         }
         if self.max_failures == 0 {

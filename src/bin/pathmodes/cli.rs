@@ -37,6 +37,10 @@ pub struct RunArgs {
     /// Wall-clock limit in seconds (overrides the file's).
     #[arg(long)]
     pub time_limit: Option<f64>,
+    /// Report only modes at most this many times as long as the shortest (overrides the
+    /// file's `planner.max_cost_ratio`).
+    #[arg(long)]
+    pub max_cost_ratio: Option<f64>,
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -55,6 +59,10 @@ pub struct BenchPaperArgs {
     /// Runs per surface (seeds 1..=N).
     #[arg(long, default_value_t = 10)]
     pub runs: u32,
+    /// Report only modes at most this many times as long as the shortest (default: all,
+    /// as in the paper).
+    #[arg(long)]
+    pub max_cost_ratio: Option<f64>,
     /// Write the table as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,

@@ -134,7 +134,10 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
         let mut converged = 0;
         for run in 0..args.runs {
             let mut loaded = parse_problem(paper.text, paper.file.as_ref())?;
-            loaded.problem.params_mut().seed = u64::from(run) + 1;
+            let params = loaded.problem.params_mut();
+            params.seed = u64::from(run) + 1;
+            params.max_cost_ratio = args.max_cost_ratio;
+            params.validate()?;
             let set = estimate(&loaded.problem);
             eprintln!(
                 "{:>7} seed {:>3}: {} modes, {:.3} s, {} vertices, {}",

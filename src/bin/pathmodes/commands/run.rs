@@ -18,8 +18,11 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     }
     if let Some(t) = args.time_limit {
         params.time_limit = Some(t);
-        params.validate()?;
     }
+    if let Some(r) = args.max_cost_ratio {
+        params.max_cost_ratio = Some(r);
+    }
+    params.validate()?;
     let set = estimate(&loaded.problem);
     print_mode_table(&set);
     if let Some(out) = args.json {
