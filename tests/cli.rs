@@ -21,12 +21,20 @@ fn temp(name: &str) -> std::path::PathBuf {
 #[test]
 fn run_prints_a_table_and_writes_the_json_contract() {
     let out = temp("run.json");
-    let o = pathmodes(&["run", "worlds/plane-two-discs.toml", "--seed", "4", "--json", out.to_str().unwrap()]);
+    let o = pathmodes(&[
+        "run",
+        "worlds/plane-two-discs.toml",
+        "--seed",
+        "4",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(stdout.contains("converged"), "{stdout}");
     assert!(stdout.contains("3 modes"), "{stdout}");
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(v["problem"], "plane-two-discs");
     assert_eq!(v["space"], "plane");
     assert_eq!(v["seed"], 4);
@@ -53,9 +61,17 @@ fn run_prints_a_table_and_writes_the_json_contract() {
 #[test]
 fn time_limit_stops_a_run_and_says_so() {
     let out = temp("limit.json");
-    let o = pathmodes(&["run", "worlds/torus.toml", "--time-limit", "0.05", "--json", out.to_str().unwrap()]);
+    let o = pathmodes(&[
+        "run",
+        "worlds/torus.toml",
+        "--time-limit",
+        "0.05",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(v["termination"], "time_limit");
     assert_eq!(v["converged"], false);
     assert!(v["time_s"].as_f64().unwrap() < 0.5);
@@ -64,11 +80,18 @@ fn time_limit_stops_a_run_and_says_so() {
 #[test]
 fn bad_input_gets_a_message_and_exit_code_3() {
     let file = temp("bad.toml");
-    std::fs::write(&file, "name = \"x\"\n[space]\nkind = \"cube\"\n[query]\nstart = [0.0]\ngoal = [1.0]\n").unwrap();
+    std::fs::write(
+        &file,
+        "name = \"x\"\n[space]\nkind = \"cube\"\n[query]\nstart = [0.0]\ngoal = [1.0]\n",
+    )
+    .unwrap();
     let o = pathmodes(&["run", file.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(3));
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.starts_with("Error: unknown space kind \"cube\""), "{err}");
+    assert!(
+        err.starts_with("Error: unknown space kind \"cube\""),
+        "{err}"
+    );
 
     std::fs::write(&file, "name = \"x\"\ncolour = 1\n").unwrap();
     let o = pathmodes(&["run", file.to_str().unwrap()]);
@@ -91,7 +114,10 @@ fn start_in_collision_names_the_obstacle() {
     let o = pathmodes(&["run", file.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(3));
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("start [5.0, 5.5] is in collision with obstacle 0 (circle"), "{err}");
+    assert!(
+        err.contains("start [5.0, 5.5] is in collision with obstacle 0 (circle"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -110,11 +136,22 @@ fn a_bad_flag_is_exit_code_2() {
 #[test]
 fn bench_paper_writes_its_json_contract() {
     let out = temp("paper.json");
-    let o = pathmodes(&["bench", "paper", "--runs", "1", "--json", out.to_str().unwrap()]);
+    let o = pathmodes(&[
+        "bench",
+        "paper",
+        "--runs",
+        "1",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let rows = v["rows"].as_array().unwrap();
-    let surfaces: Vec<&str> = rows.iter().map(|r| r["surface"].as_str().unwrap()).collect();
+    let surfaces: Vec<&str> = rows
+        .iter()
+        .map(|r| r["surface"].as_str().unwrap())
+        .collect();
     assert_eq!(surfaces, ["sphere", "mobius", "torus", "klein"]);
     for r in rows {
         assert_eq!(r["runs"], 1);

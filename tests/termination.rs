@@ -27,7 +27,10 @@ fn the_iteration_cap_stops_the_run_with_what_it_has() {
     let e = Estimator::new(&p).run();
     assert_eq!(e.termination, Termination::Iterations);
     assert_eq!(e.iterations, 3000);
-    assert!(!e.modes.is_empty(), "3000 iterations find paths on the torus");
+    assert!(
+        !e.modes.is_empty(),
+        "3000 iterations find paths on the torus"
+    );
 }
 
 #[test]
@@ -57,7 +60,10 @@ fn an_interrupt_from_another_thread_ends_a_long_run() {
     raiser.join().unwrap();
     assert_eq!(e.termination, Termination::Interrupted);
     assert!(started.elapsed().as_secs_f64() < 0.3 + 0.2);
-    assert!(!e.modes.is_empty(), "modes found before the interrupt are returned");
+    assert!(
+        !e.modes.is_empty(),
+        "modes found before the interrupt are returned"
+    );
 }
 
 #[test]

@@ -1,16 +1,16 @@
 //! Problem files (TOML): the schema and its conversion into a typed [`Problem`].
 
-use crate::error::{Error, Result};
-use crate::problem::{PlannerParams, Problem};
 use crate::collision::{Body, PlacedShape, World};
+use crate::error::{Error, Result};
 use crate::problem::MotionCheck;
+use crate::problem::{PlannerParams, Problem};
 use crate::space::{Klein, Mobius, Plane, Se2, Se3, Sphere, StateSpace, Torus};
 use crate::validity::{
     Ball, Circle, ContinuousMotion, PlaneObstacles, Polygon, RigidValidity, SurfaceObstacles,
 };
-use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The space kinds a problem file can name.
 pub const SPACE_KINDS: &str = "plane, sphere, torus, mobius, klein, se2, se3";
@@ -388,7 +388,9 @@ fn bounds_of(kind: &str, bounds: Option<&[[f64; 2]]>, axes: usize) -> Result<Vec
         "[[x_min, x_max], [y_min, y_max], [z_min, z_max]]"
     };
     match bounds {
-        None => Err(invalid(format!("a {kind} space needs space.bounds = {example}"))),
+        None => Err(invalid(format!(
+            "a {kind} space needs space.bounds = {example}"
+        ))),
         Some(b) if b.len() != axes => Err(invalid(format!(
             "space.bounds of a {kind} space has {} axes, need {axes}: {example}",
             b.len()

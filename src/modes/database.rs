@@ -1,9 +1,9 @@
 //! [`ModeDatabase`]: stores candidate paths, optimizes them one iteration at a time and
 //! merges equivalent ones.
 
-use super::{Mode, hausdorff};
+use super::{Mode, hausdorff, point_hausdorff};
 use crate::optimize::PathOptimizer;
-use crate::problem::{Path, Problem};
+use crate::problem::{ModeDistance, Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
 
@@ -114,7 +114,8 @@ impl<S: StateSpace> ModeDatabase<S> {
         true
     }
 
-    /// Index of the first stored mode (other than `skip`) closer than ε to `mode`.
+    /// Index of the first stored mode (other than `skip`) closer than ε to `mode`
+    /// (positions of rigid bodies under [`ModeDistance::Position`], states otherwise).
     fn equivalent_to(
         &self,
         problem: &Problem<S>,
@@ -123,8 +124,24 @@ impl<S: StateSpace> ModeDatabase<S> {
     ) -> Option<usize> {
         let eps = problem.params.epsilon;
         let kind = problem.params.equivalence;
+        let space = &problem.space;
+        let positions = |m: &Mode<S>| -> Option<Vec<[f64; 3]>> {
+            m.dense.iter().map(|s| space.position(s)).collect()
+        };
+        let by_position = match problem.params.mode_distance {
+            ModeDistance::Position => positions(mode),
+            ModeDistance::State => None,
+        };
         self.modes.iter().enumerate().position(|(j, other)| {
-            Some(j) != skip && hausdorff(&problem.space, &mode.dense, &other.dense, kind, eps) < eps
+            if Some(j) == skip {
+                return false;
+            }
+            match (&by_position, positions(other)) {
+                (Some(a), Some(b)) if problem.params.mode_distance == ModeDistance::Position => {
+                    point_hausdorff(a, &b, kind, eps) < eps
+                }
+                _ => hausdorff(space, &mode.dense, &other.dense, kind, eps) < eps,
+            }
         })
     }
 
@@ -161,8 +178,15 @@ mod tests {
             ..Default::default()
         };
         let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], PlannerParams::default())
-            .unwrap()
+        Problem::new(
+            "disc",
+            plane,
+            world,
+            [1.0, 5.0],
+            [9.0, 5.0],
+            PlannerParams::default(),
+        )
+        .unwrap()
     }
 
     #[test]
@@ -186,8 +210,16 @@ mod tests {
         let p = disc();
         let opt = Simplifier::default();
         let mut db = ModeDatabase::new(&p);
-        db.propose(&p, &opt, vec![[1.0, 5.0], [2.0, 9.0], [8.0, 9.0], [9.0, 5.0]]);
-        db.propose(&p, &opt, vec![[1.0, 5.0], [2.0, 1.0], [8.0, 1.0], [9.0, 5.0]]);
+        db.propose(
+            &p,
+            &opt,
+            vec![[1.0, 5.0], [2.0, 9.0], [8.0, 9.0], [9.0, 5.0]],
+        );
+        db.propose(
+            &p,
+            &opt,
+            vec![[1.0, 5.0], [2.0, 1.0], [8.0, 1.0], [9.0, 5.0]],
+        );
         let mut rng = PlannerRng::seed_from_u64(3);
         let mut steps = 0;
         while db.step(&p, &opt, &mut rng) {

@@ -177,6 +177,45 @@ pub fn hausdorff<S: StateSpace>(
     }
 }
 
+/// The Hausdorff distance of `kind` between two point sequences in R³, exact up to
+/// `cutoff` (above it, some value above `cutoff`).
+pub(crate) fn point_hausdorff(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    kind: Equivalence,
+    cutoff: f64,
+) -> f64 {
+    // As `directed_hausdorff`: bisection order, and an inner loop that stops once the
+    // point cannot raise the maximum (squared distances throughout).
+    let cutoff2 = cutoff * cutoff;
+    let directed = |a: &[[f64; 3]], b: &[[f64; 3]]| {
+        let mut worst2 = 0.0f64;
+        for p in BisectionOrder::new(a.len()).map(|i| &a[i]) {
+            let mut best2 = f64::INFINITY;
+            for q in b {
+                let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2);
+                if d2 < best2 {
+                    best2 = d2;
+                    if best2 <= worst2 {
+                        break;
+                    }
+                }
+            }
+            worst2 = worst2.max(best2);
+            if worst2 > cutoff2 {
+                break;
+            }
+        }
+        worst2.sqrt()
+    };
+    let ab = directed(a, b);
+    match kind {
+        Equivalence::Symmetric if ab > cutoff => ab,
+        Equivalence::Symmetric => ab.max(directed(b, a)),
+        Equivalence::MinDirected => ab.min(directed(b, a)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::BisectionOrder;

@@ -9,6 +9,7 @@ mod termination;
 
 pub use database::ModeDatabase;
 pub use estimator::Estimator;
+pub(crate) use hausdorff::point_hausdorff;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
 pub use mode::Mode;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};

@@ -1,7 +1,7 @@
 //! [`Simplifier`]: the default single-mode optimizer, composed of the [`passes`].
 
 use super::PathOptimizer;
-use super::passes::{collapse, cut_corners, perturb, reduce, shortcut, smooth, subdivide};
+use super::passes::{collapse, cut_corners, perturb, reduce, shortcut, smooth, subdivide, untwist};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::SeedableRng;
@@ -98,6 +98,9 @@ pub struct Simplifier {
     /// Vertices closer than this fraction of the space's maximum extent are candidates
     /// for collapsing the detour between them.
     pub collapse_fraction: f64,
+    /// Whether to run [`untwist`] first (pose spaces only; a no-op elsewhere), which
+    /// straightens the body's orientation along the path without moving its positions.
+    pub untwist: bool,
 }
 
 impl Default for Simplifier {
@@ -116,6 +119,7 @@ impl Default for Simplifier {
             cut_min_length: 1e-4,
             collapse_fraction: 0.01,
             max_deviation: 0.5,
+            untwist: true,
         }
     }
 }
@@ -131,6 +135,9 @@ impl Simplifier {
         let mut rng = PlannerRng::seed_from_u64(seed);
         let extent = problem.space.maximum_extent();
         let dev = self.max_deviation * problem.params.epsilon;
+        if self.untwist {
+            untwist(problem, path);
+        }
         collapse(problem, path, self.collapse_fraction * extent, dev);
         reduce(problem, path, dev);
         subdivide(

@@ -3,5 +3,5 @@
 mod params;
 mod planning_problem;
 
-pub use params::{MotionCheck, PlannerParams};
+pub use params::{ModeDistance, MotionCheck, PlannerParams};
 pub use planning_problem::{Path, Problem};

@@ -216,6 +216,10 @@ impl StateSpace for Se2 {
         Some(self.embed(s))
     }
 
+    fn with_rotation_of(&self, position: &Se2State, rotation: &Se2State) -> Option<Se2State> {
+        Some([position[0], position[1], rotation[2]])
+    }
+
     fn coordinates(&self, s: &Se2State) -> Vec<f64> {
         s.to_vec()
     }

@@ -168,6 +168,10 @@ impl StateSpace for Se3 {
         Some(self.embed(s))
     }
 
+    fn with_rotation_of(&self, position: &Se3State, rotation: &Se3State) -> Option<Se3State> {
+        Some(with_quat(self.embed(position), quat(rotation)))
+    }
+
     fn coordinates(&self, s: &Se3State) -> Vec<f64> {
         s.to_vec()
     }

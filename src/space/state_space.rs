@@ -68,6 +68,19 @@ pub trait StateSpace: Send + Sync {
         None
     }
 
+    /// The pose with the position of `position` and the orientation of `rotation`, for
+    /// spaces whose states are poses (position × rotation); `None` (the default) for the
+    /// others. The optimizer's [`untwist`](crate::optimize::passes::untwist) pass uses it
+    /// to re-interpolate the orientation along a piece of path while keeping its
+    /// positions.
+    fn with_rotation_of(
+        &self,
+        _position: &Self::State,
+        _rotation: &Self::State,
+    ) -> Option<Self::State> {
+        None
+    }
+
     /// The state's coordinates, as written in problem and result files.
     fn coordinates(&self, state: &Self::State) -> Vec<f64>;
 

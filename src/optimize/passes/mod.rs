@@ -30,6 +30,7 @@
 //! | [`collapse`] | cuts out loops between close vertices |
 //! | [`cut_corners`] | deterministic partial shortcuts around each bend |
 //! | [`smooth`] | moves vertices toward the midpoint of their neighbours |
+//! | [`untwist`] | pose spaces: re-interpolates the orientation along pieces, positions kept |
 //!
 //! [`Problem::check_motion`]: crate::problem::Problem::check_motion
 //! [`Problem::check_path`]: crate::problem::Problem::check_path
@@ -41,14 +42,16 @@ mod reduce;
 mod shortcut;
 mod smooth;
 mod subdivide;
+mod untwist;
 
 pub use collapse::collapse;
 pub use cut::cut_corners;
 pub use perturb::perturb;
-pub use reduce::{BISECT_BENDS, reduce};
+pub use reduce::{BISECT_BENDS, NEAR_DUPLICATE, reduce};
 pub use shortcut::shortcut;
 pub use smooth::smooth;
 pub use subdivide::subdivide;
+pub use untwist::untwist;
 
 /// Relative slack allowed, for floating-point rounding, when a cost-neutral edit (a split
 /// segment) is compared with what it replaces.
@@ -123,25 +126,8 @@ fn positions<S: crate::space::StateSpace>(space: &S, path: &[S::State]) -> Optio
     path.iter().map(|s| space.position(s)).collect()
 }
 
-/// Symmetric Hausdorff distance between two point sequences in R^3, exact below `cutoff`.
 fn position_hausdorff(a: &[[f64; 3]], b: &[[f64; 3]], cutoff: f64) -> f64 {
-    let directed = |a: &[[f64; 3]], b: &[[f64; 3]]| {
-        let mut worst = 0.0f64;
-        for p in a {
-            let best = b
-                .iter()
-                .map(|q| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2))
-                .fold(f64::INFINITY, f64::min)
-                .sqrt();
-            worst = worst.max(best);
-            if worst > cutoff {
-                break;
-            }
-        }
-        worst
-    };
-    let ab = directed(a, b);
-    if ab > cutoff { ab } else { ab.max(directed(b, a)) }
+    crate::modes::point_hausdorff(a, b, crate::modes::Equivalence::Symmetric, cutoff)
 }
 
 pub(crate) fn on_check_grid<S: crate::space::StateSpace>(

@@ -19,7 +19,9 @@ use crate::space::StateSpace;
 /// "Shorter" means by more than [`MIN_GAIN`](super::MIN_GAIN): a vertex on the segment of
 /// its neighbours is kept, so that [`subdivide`](super::subdivide)'s vertices stay where
 /// nothing is to be gained instead of being dropped and re-added every iteration. A vertex
-/// equal to a neighbour is dropped (the segment left is one of the path's). Returns the
+/// equal to a neighbour is dropped (the segment left is one of the path's), and so is one
+/// closer than [`NEAR_DUPLICATE`] × extent to a neighbour when the segment left is valid
+/// (such a vertex pins a corner: there is no room to cut it). Returns the
 /// number of vertices dropped.
 ///
 /// ```
@@ -60,6 +62,11 @@ pub fn reduce<S: StateSpace>(
 
 /// [`reduce`] starts with a bisection phase when more vertices than this bend.
 pub const BISECT_BENDS: usize = 8;
+
+/// Vertices closer than this fraction of the space's maximum extent to a neighbour are
+/// dropped by [`reduce`]'s sweep (when the segment left is valid) even though that gains
+/// less than [`MIN_GAIN`](super::MIN_GAIN).
+pub const NEAR_DUPLICATE: f64 = 1e-7;
 
 /// Phase 1 of [`reduce`].
 fn bisect<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation: f64) {
@@ -117,6 +124,7 @@ fn sweep<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation:
     let mut anchor_index = 0;
     // Length of the segment from the last kept vertex to path[k].
     let mut to_current = space.distance(&path[0], &path[1]);
+    let tiny = NEAR_DUPLICATE * space.maximum_extent();
     for k in 1..n - 1 {
         let anchor = out.last().expect("out starts with the start");
         let (v, next) = (&path[k], &path[k + 1]);
@@ -124,6 +132,10 @@ fn sweep<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>, max_deviation:
         let direct = space.distance(anchor, next);
         if v == anchor || v == next {
             to_current = if v == anchor { after } else { to_current };
+        } else if (to_current <= tiny || after <= tiny) && problem.check_motion(anchor, next) {
+            // A vertex a rounding error away from a neighbour: dropping it gains nothing
+            // measurable, but left in place it pins a corner (no room to cut it).
+            to_current = direct;
         } else if improves(direct, to_current + after)
             && problem.check_motion(anchor, next)
             && within_deviation(
