@@ -111,3 +111,33 @@ fn slot_is_passed_after_turning() {
     let first = &mode.states[0];
     assert!((first[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
 }
+
+#[test]
+fn bug_trap_is_left_through_its_hole() {
+    // The hole: y 4.5–5.5, z 1.5–2.5 in the cage's front wall at x = 3.9 (0.2 m thick).
+    let set = modes("se3-bug-trap", 3);
+    assert_eq!(set.modes.len(), 1);
+    let points = &set.modes[0].points;
+    for x0 in [3.8, 3.9, 4.0] {
+        let through: Vec<[f64; 3]> = points
+            .windows(2)
+            .filter(|w| (w[0][0] - x0) * (w[1][0] - x0) <= 0.0 && w[0][0] != w[1][0])
+            .map(|w| {
+                let t = (x0 - w[0][0]) / (w[1][0] - w[0][0]);
+                [
+                    x0,
+                    w[0][1] + t * (w[1][1] - w[0][1]),
+                    w[0][2] + t * (w[1][2] - w[0][2]),
+                ]
+            })
+            .collect();
+        assert_eq!(through.len(), 1, "crosses x = {x0} at {through:?}");
+        let [_, y, z] = through[0];
+        assert!(
+            (4.5..=5.5).contains(&y) && (1.5..=2.5).contains(&z),
+            "at {y}, {z}"
+        );
+    }
+    // Nothing to gain by leaving at an angle: the path is nearly the straight line.
+    assert!(set.modes[0].cost < 4.8 * 1.02, "cost {}", set.modes[0].cost);
+}
