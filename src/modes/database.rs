@@ -233,4 +233,34 @@ mod tests {
             assert!(m.cost < shortest * 1.01, "cost {} vs {shortest}", m.cost);
         }
     }
+
+    #[test]
+    fn rigid_bodies_are_compared_by_position_unless_asked_otherwise() {
+        use crate::space::Se2;
+        use crate::validity::AlwaysValid;
+        /// Leaves paths as they are, so that only the equivalence test decides.
+        struct Keep;
+        impl PathOptimizer<Se2> for Keep {
+            fn iterate(&self, _: &Problem<Se2>, path: &[[f64; 3]], _: u64) -> Path<Se2> {
+                path.to_vec()
+            }
+        }
+        let straight = vec![[1.0, 5.0, 0.0], [5.0, 5.0, 0.0], [9.0, 5.0, 0.0]];
+        // The same positions, the body turned by 2 rad in the middle.
+        let turned = vec![[1.0, 5.0, 0.0], [5.0, 5.0, 2.0], [9.0, 5.0, 0.0]];
+        for (mode_distance, expected) in [(ModeDistance::Position, 1), (ModeDistance::State, 2)] {
+            let params = PlannerParams {
+                mode_distance,
+                ..Default::default()
+            };
+            let se2 = Se2::new([[0.0, 10.0], [0.0, 10.0]], 0.0, 0.5).unwrap();
+            let p =
+                Problem::new("free", se2, AlwaysValid, straight[0], straight[2], params).unwrap();
+            let mut db = ModeDatabase::new(&p);
+            db.propose(&p, &Keep, straight.clone());
+            db.propose(&p, &Keep, turned.clone());
+            assert_eq!(db.modes().len(), expected, "{mode_distance:?}");
+            assert_eq!(db.modes()[0].path, straight, "the cheaper path stays");
+        }
+    }
 }
