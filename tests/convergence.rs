@@ -18,6 +18,11 @@ fn converged_modes_stay_put_under_50_more_iterations() {
         "klein",
         "plane-maze",
         "plane-two-discs",
+        "se2-three-windows",
+        "se2-narrow-window",
+        "se2-l-pillars",
+        "se2-turn-slot",
+        "se3-bug-trap",
     ] {
         let file = common::root().join(format!("worlds/{name}.toml"));
         let problem = load_problem(&file).unwrap().problem;

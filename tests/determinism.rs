@@ -26,7 +26,11 @@ fn modes_json(threads: &str, file: &str, out: &std::path::Path) -> serde_json::V
 fn same_seed_same_modes_at_one_and_two_threads() {
     let dir = std::env::temp_dir().join(format!("pathmodes-det-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for file in ["worlds/torus.toml", "worlds/plane-maze.toml"] {
+    for file in [
+        "worlds/torus.toml",
+        "worlds/plane-maze.toml",
+        "worlds/se2-three-windows.toml",
+    ] {
         let one = modes_json("1", file, &dir.join("one.json"));
         let two = modes_json("2", file, &dir.join("two.json"));
         assert!(
