@@ -10,6 +10,8 @@ use rand::SeedableRng;
 /// paper's authors used it: one [`iterate`](PathOptimizer::iterate) runs, on the path's
 /// length in the space's metric,
 ///
+/// 0. [`untwist`] (pose spaces only: the body's orientation re-interpolated along pieces
+///    of the path, positions kept);
 /// 1. [`collapse`] (loops between close vertices) and [`reduce`] (string pulling);
 /// 2. [`subdivide`] (segments longer than `max_segment_fraction` × extent, at most
 ///    `max_vertices` vertices), which gives the next passes vertices to move and keeps the
