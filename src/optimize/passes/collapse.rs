@@ -1,6 +1,6 @@
 //! The collapse-close-vertices pass.
 
-use super::{improves, within_deviation};
+use super::{cumulative, improves, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -72,17 +72,6 @@ pub fn collapse<S: StateSpace>(
         i += 1;
     }
     before - path.len()
-}
-
-fn cumulative<S: StateSpace>(space: &S, path: &[S::State]) -> Vec<f64> {
-    let mut cum = Vec::with_capacity(path.len());
-    let mut total = 0.0;
-    cum.push(0.0);
-    for w in path.windows(2) {
-        total += space.distance(&w[0], &w[1]);
-        cum.push(total);
-    }
-    cum
 }
 
 #[cfg(test)]

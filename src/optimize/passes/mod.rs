@@ -130,6 +130,18 @@ fn position_hausdorff(a: &[[f64; 3]], b: &[[f64; 3]], cutoff: f64) -> f64 {
     crate::modes::point_hausdorff(a, b, crate::modes::Equivalence::Symmetric, cutoff)
 }
 
+/// `cum[k]`: the length of `path` up to vertex `k` (`cum[0] = 0`).
+pub(crate) fn cumulative<S: crate::space::StateSpace>(space: &S, path: &[S::State]) -> Vec<f64> {
+    let mut cum = Vec::with_capacity(path.len());
+    let mut total = 0.0;
+    cum.push(0.0);
+    for w in path.windows(2) {
+        total += space.distance(&w[0], &w[1]);
+        cum.push(total);
+    }
+    cum
+}
+
 pub(crate) fn on_check_grid<S: crate::space::StateSpace>(
     problem: &crate::problem::Problem<S>,
     a: &S::State,

@@ -1,6 +1,6 @@
 //! The shortcut pass.
 
-use super::{improves, on_check_grid, within_deviation};
+use super::{cumulative, improves, on_check_grid, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
@@ -147,17 +147,6 @@ fn locate(cum: &[f64], t: f64, snap: f64) -> Point {
     } else {
         Point::Inside(s, (t - c0) / (c1 - c0))
     }
-}
-
-fn cumulative<S: StateSpace>(space: &S, path: &[S::State]) -> Vec<f64> {
-    let mut cum = Vec::with_capacity(path.len());
-    let mut total = 0.0;
-    cum.push(0.0);
-    for w in path.windows(2) {
-        total += space.distance(&w[0], &w[1]);
-        cum.push(total);
-    }
-    cum
 }
 
 #[cfg(test)]
