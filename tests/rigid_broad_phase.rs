@@ -1,6 +1,6 @@
 //! The broad phases never drop a contact (against brute force over every obstacle), and
-//! agree with each other; an ignored timing harness compares them (docs/collision.md):
-//! `cargo test --release --features rapier --test rigid_broad_phase -- --ignored --nocapture`.
+//! agree with each other. Their speed is compared by `examples/broad_phase_timing.rs`
+//! (docs/collision.md).
 
 use parry3d::query;
 use pathmodes::collision::{Body, BroadPhaseKind, PlacedShape, PoseSpec, ShapeSpec, World};
@@ -74,43 +74,5 @@ fn broad_phases_agree_with_brute_force() {
             blocked += !expected as usize;
         }
         assert!(blocked > 100, "{blocked} blocked: a poor test world");
-    }
-}
-
-/// Best-of-200 time per state check with the broad phases interleaved (A B A B ...), so
-/// that load from other processes hits both alike.
-#[test]
-#[ignore]
-fn time_the_broad_phases() {
-    for n in [100, 1000, 10_000] {
-        let mut rng = PlannerRng::seed_from_u64(1);
-        let (specs, side) = boxes(n, &mut rng);
-        let body = box_body();
-        let space = Se3::new([[0.0, side]; 3], body.reach()).unwrap();
-        let states: Vec<_> = (0..4096).map(|_| space.sample_uniform(&mut rng)).collect();
-        let checkers: Vec<_> = KINDS
-            .iter()
-            .map(|&kind| {
-                let t = std::time::Instant::now();
-                let world = World::from_specs_with(&specs, Path::new("."), kind).unwrap();
-                let build = t.elapsed();
-                (
-                    kind,
-                    build,
-                    RigidValidity::se3(&space, body.clone(), Arc::new(world)),
-                )
-            })
-            .collect();
-        let mut best = vec![f64::INFINITY; checkers.len()];
-        for _ in 0..200 {
-            for (k, (_, _, v)) in checkers.iter().enumerate() {
-                let t = std::time::Instant::now();
-                std::hint::black_box(states.iter().filter(|s| v.is_valid(*s)).count());
-                best[k] = best[k].min(t.elapsed().as_secs_f64() / states.len() as f64 * 1e9);
-            }
-        }
-        for ((kind, build, _), ns) in checkers.iter().zip(best) {
-            println!("{n} boxes, {kind:?}: {ns:.1} ns per state check (built in {build:?})");
-        }
     }
 }
