@@ -124,23 +124,14 @@ impl<S: StateSpace> ModeDatabase<S> {
     ) -> Option<usize> {
         let eps = problem.params.epsilon;
         let kind = problem.params.equivalence;
-        let space = &problem.space;
-        let positions = |m: &Mode<S>| -> Option<Vec<[f64; 3]>> {
-            m.dense.iter().map(|s| space.position(s)).collect()
-        };
-        let by_position = match problem.params.mode_distance {
-            ModeDistance::Position => positions(mode),
-            ModeDistance::State => None,
-        };
+        let by_position = problem.params.mode_distance == ModeDistance::Position;
         self.modes.iter().enumerate().position(|(j, other)| {
             if Some(j) == skip {
                 return false;
             }
-            match (&by_position, positions(other)) {
-                (Some(a), Some(b)) if problem.params.mode_distance == ModeDistance::Position => {
-                    point_hausdorff(a, &b, kind, eps) < eps
-                }
-                _ => hausdorff(space, &mode.dense, &other.dense, kind, eps) < eps,
+            match (&mode.dense_positions, &other.dense_positions) {
+                (Some(a), Some(b)) if by_position => point_hausdorff(a, b, kind, eps) < eps,
+                _ => hausdorff(&problem.space, &mode.dense, &other.dense, kind, eps) < eps,
             }
         })
     }

@@ -177,6 +177,12 @@ pub fn hausdorff<S: StateSpace>(
     }
 }
 
+/// The positions of a rigid body along a path, or `None` for spaces without positions
+/// (see [`StateSpace::position`]).
+pub(crate) fn positions<S: StateSpace>(space: &S, path: &[S::State]) -> Option<Vec<[f64; 3]>> {
+    path.iter().map(|s| space.position(s)).collect()
+}
+
 /// The Hausdorff distance of `kind` between two point sequences in R³, exact up to
 /// `cutoff` (above it, some value above `cutoff`).
 pub(crate) fn point_hausdorff(

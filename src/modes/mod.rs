@@ -9,8 +9,8 @@ mod termination;
 
 pub use database::ModeDatabase;
 pub use estimator::Estimator;
-pub(crate) use hausdorff::point_hausdorff;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
+pub(crate) use hausdorff::{point_hausdorff, positions};
 pub use mode::Mode;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
 pub use termination::Termination;

@@ -108,8 +108,12 @@ pub fn within_deviation<S: crate::space::StateSpace>(
     let step = max_deviation / 2.0;
     let a = crate::modes::densify(space, old, step);
     let b = crate::modes::densify(space, new, step);
-    if let (Some(pa), Some(pb)) = (positions(space, &a), positions(space, &b)) {
-        return position_hausdorff(&pa, &pb, max_deviation) <= max_deviation;
+    if let (Some(pa), Some(pb)) = (
+        crate::modes::positions(space, &a),
+        crate::modes::positions(space, &b),
+    ) {
+        let kind = crate::modes::Equivalence::Symmetric;
+        return crate::modes::point_hausdorff(&pa, &pb, kind, max_deviation) <= max_deviation;
     }
     // A monotone walk bounds the distance from above in linear time; most accepted edits
     // are gentle deformations that it settles, leaving the quadratic exact test to the
@@ -119,15 +123,6 @@ pub fn within_deviation<S: crate::space::StateSpace>(
     }
     let kind = crate::modes::Equivalence::Symmetric;
     crate::modes::hausdorff(space, &a, &b, kind, max_deviation) <= max_deviation
-}
-
-/// The positions of a rigid body along a path (`None` for spaces without positions).
-fn positions<S: crate::space::StateSpace>(space: &S, path: &[S::State]) -> Option<Vec<[f64; 3]>> {
-    path.iter().map(|s| space.position(s)).collect()
-}
-
-fn position_hausdorff(a: &[[f64; 3]], b: &[[f64; 3]], cutoff: f64) -> f64 {
-    crate::modes::point_hausdorff(a, b, crate::modes::Equivalence::Symmetric, cutoff)
 }
 
 /// `cum[k]`: the length of `path` up to vertex `k` (`cum[0] = 0`).
