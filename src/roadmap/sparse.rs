@@ -202,7 +202,9 @@ impl<S: StateSpace> SparseRoadmap<S> {
         let (v, dv) = visible[0];
         for &(w, dw) in &visible[1..] {
             let through_q = dv + dw;
-            let roadmap = self.graph_distance(problem, v, w);
+            let roadmap = self
+                .shortest(problem, v, w)
+                .map_or(f64::INFINITY, |(length, _)| length);
             if roadmap > self.stretch * through_q {
                 self.join(problem, q, v, w, proposals);
                 return true;
@@ -274,7 +276,14 @@ impl<S: StateSpace> SparseRoadmap<S> {
         self.components.union(a.index(), b.index());
     }
 
-    fn graph_distance(&self, problem: &Problem<S>, a: NodeIndex, b: NodeIndex) -> f64 {
+    /// A* from `a` to `b` over edge lengths, with the space distance to `b` as heuristic:
+    /// the length and the vertices of the shortest roadmap path.
+    fn shortest(
+        &self,
+        problem: &Problem<S>,
+        a: NodeIndex,
+        b: NodeIndex,
+    ) -> Option<(f64, Vec<NodeIndex>)> {
         let target = &self.graph[b];
         petgraph::algo::astar(
             &self.graph,
@@ -283,19 +292,6 @@ impl<S: StateSpace> SparseRoadmap<S> {
             |e| *e.weight(),
             |n| problem.space.distance(&self.graph[n], target),
         )
-        .map_or(f64::INFINITY, |(cost, _)| cost)
-    }
-
-    fn shortest(&self, problem: &Problem<S>, a: NodeIndex, b: NodeIndex) -> Option<Vec<NodeIndex>> {
-        let target = &self.graph[b];
-        petgraph::algo::astar(
-            &self.graph,
-            a,
-            |n| n == b,
-            |e| *e.weight(),
-            |n| problem.space.distance(&self.graph[n], target),
-        )
-        .map(|(_, nodes)| nodes)
     }
 
     /// The paper's proposal for every vertex of the current roadmap: `A*(start → v) +
@@ -318,7 +314,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
         if !(self.components.same(s, g) && self.components.same(s, v)) {
             return;
         }
-        let (Some(first), Some(second)) = (
+        let (Some((_, first)), Some((_, second))) = (
             self.shortest(problem, self.start, via),
             self.shortest(problem, via, self.goal),
         ) else {
