@@ -426,32 +426,35 @@ fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
     }
     let world = Arc::new(World::from_specs(&obstacles, base)?);
     let weight = file.space.rotation_weight.unwrap_or_else(|| body.reach());
-    let continuous = file.planner.motion == MotionCheck::Continuous;
     if kind == "se2" {
         let b = bounds_of(kind, file.space.bounds.as_deref(), 2)?;
         let space = Se2::new([b[0], b[1]], file.space.height.unwrap_or(0.0), weight)?;
         let validity = RigidValidity::se2(&space, body, world);
-        let resolution = file.planner.resolution * space.maximum_extent();
-        let motion = ContinuousMotion::new(validity.clone(), resolution);
-        let problem = finish(file, space, validity)?;
-        Ok(AnyProblem::Se2(if continuous {
-            problem.with_motion(motion)
-        } else {
-            problem
-        }))
+        rigid_problem(file, space, validity).map(AnyProblem::Se2)
     } else {
         let b = bounds_of(kind, file.space.bounds.as_deref(), 3)?;
         let space = Se3::new([b[0], b[1], b[2]], weight)?;
         let validity = RigidValidity::se3(&space, body, world);
-        let resolution = file.planner.resolution * space.maximum_extent();
-        let motion = ContinuousMotion::new(validity.clone(), resolution);
-        let problem = finish(file, space, validity)?;
-        Ok(AnyProblem::Se3(if continuous {
-            problem.with_motion(motion)
-        } else {
-            problem
-        }))
+        rigid_problem(file, space, validity).map(AnyProblem::Se3)
     }
+}
+
+/// The problem of a rigid body, with a continuous motion check (at the problem's own
+/// resolution) when the file asks for one.
+fn rigid_problem<S>(file: ProblemFile, space: S, validity: RigidValidity) -> Result<Problem<S>>
+where
+    S: StateSpace,
+    RigidValidity: crate::validity::StateValidity<S::State>,
+    ContinuousMotion: crate::validity::MotionValidity<S>,
+{
+    let continuous = file.planner.motion == MotionCheck::Continuous;
+    let problem = finish(file, space, validity.clone())?;
+    Ok(if continuous {
+        let resolution = problem.motion.resolution();
+        problem.with_motion(ContinuousMotion::new(validity, resolution))
+    } else {
+        problem
+    })
 }
 
 fn one_shape(i: usize, o: &ObstacleSpec) -> Result<()> {
