@@ -1,32 +1,18 @@
 //! A rigid-body problem file whose world is a MoveIt planning scene
 //! (`[world] moveit_scene = ...`), read from the MotionBenchMaker data in ../shared/data.
 
+mod common;
+
 use pathmodes::io::{AnyProblem, parse_problem};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 fn scene() -> Option<PathBuf> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data/mbm/panda/box_panda/scene0001.yaml");
-    if path.is_file() {
-        return Some(path);
-    }
-    if std::env::var("CI").as_deref() == Ok("true") {
-        panic!(
-            "{} is missing, and CI=true: the shared data must be there",
-            path.display()
-        );
-    }
-    eprintln!(
-        "SKIPPED: {} is missing (set CI=true to make this fail)",
-        path.display()
-    );
-    None
+    common::shared("mbm/panda/box_panda/scene0001.yaml")
 }
 
-#[test]
-fn a_problem_file_takes_its_obstacles_from_a_moveit_scene() {
-    let Some(scene) = scene() else { return };
-    let text = format!(
+/// An se3 problem (a small ball robot) whose world is the MoveIt scene `scene`.
+fn problem_text(scene: &str) -> String {
+    format!(
         r#"
 name = "scene-import"
 [space]
@@ -36,13 +22,18 @@ bounds = [[-2.0, 2.0], [-2.0, 2.0], [-1.0, 2.5]]
 type = "sphere"
 radius = 0.02
 [world]
-moveit_scene = "{}"
+moveit_scene = "{scene}"
 [query]
 start = [1.9, 1.9, 2.4, 0.0, 0.0, 0.0, 1.0]
 goal = [-1.9, -1.9, 2.4, 0.0, 0.0, 0.0, 1.0]
-"#,
-        scene.display()
-    );
+"#
+    )
+}
+
+#[test]
+fn a_problem_file_takes_its_obstacles_from_a_moveit_scene() {
+    let Some(scene) = scene() else { return };
+    let text = problem_text(&scene.display().to_string());
     let loaded = parse_problem(&text, "inline.toml".as_ref()).unwrap_or_else(|e| panic!("{e}"));
     let AnyProblem::Se3(p) = loaded.problem else {
         panic!("an se3 problem")
@@ -67,21 +58,8 @@ goal = [-1.9, -1.9, 2.4, 0.0, 0.0, 0.0, 1.0]
 
 #[test]
 fn a_missing_scene_file_is_named() {
-    let text = r#"
-name = "scene-import"
-[space]
-kind = "se3"
-bounds = [[-2.0, 2.0], [-2.0, 2.0], [-1.0, 2.5]]
-[[robot.shapes]]
-type = "sphere"
-radius = 0.02
-[world]
-moveit_scene = "no-such-scene.yaml"
-[query]
-start = [1.9, 1.9, 2.4, 0.0, 0.0, 0.0, 1.0]
-goal = [-1.9, -1.9, 2.4, 0.0, 0.0, 0.0, 1.0]
-"#;
-    let err = parse_problem(text, "inline.toml".as_ref())
+    let text = problem_text("no-such-scene.yaml");
+    let err = parse_problem(&text, "inline.toml".as_ref())
         .err()
         .expect("an error");
     assert!(err.to_string().contains("no-such-scene.yaml"), "{err}");

@@ -2,47 +2,19 @@
 //! agree with each other. Their speed is compared by `examples/broad_phase_timing.rs`
 //! (docs/collision.md).
 
+#[path = "common/box_world.rs"]
+mod box_world;
+
 use parry3d::query;
-use pathmodes::collision::{Body, BroadPhaseKind, PlacedShape, PoseSpec, ShapeSpec, World};
+use pathmodes::collision::{Body, World};
 use pathmodes::prelude::*;
 use pathmodes::space::{PlannerRng, Se3, Se3State};
 use pathmodes::validity::RigidValidity;
-use rand::{RngExt, SeedableRng};
+use rand::SeedableRng;
 use std::path::Path;
 use std::sync::Arc;
 
-const KINDS: &[BroadPhaseKind] = &[
-    BroadPhaseKind::Parry,
-    #[cfg(feature = "rapier")]
-    BroadPhaseKind::Rapier,
-];
-
-/// `n` random boxes in a cube sized for the density of 100 boxes in 10 m.
-fn boxes(n: usize, rng: &mut PlannerRng) -> (Vec<PlacedShape>, f64) {
-    let side = 10.0 * (n as f64 / 100.0).cbrt();
-    let specs = (0..n)
-        .map(|_| {
-            let half_extents = [0, 1, 2].map(|_| rng.random_range(0.1..0.6));
-            let pose = PoseSpec {
-                xyz: [0, 1, 2].map(|_| rng.random_range(0.0..side)),
-                rpy: Some([0, 1, 2].map(|_| rng.random_range(-3.0..3.0))),
-                quat_xyzw: None,
-            };
-            PlacedShape::new(ShapeSpec::Box { half_extents }, pose)
-        })
-        .collect();
-    (specs, side)
-}
-
-fn box_body() -> Arc<Body> {
-    let spec = PlacedShape::new(
-        ShapeSpec::Box {
-            half_extents: [0.3, 0.15, 0.1],
-        },
-        PoseSpec::default(),
-    );
-    Arc::new(Body::from_specs(&[spec], Path::new(".")).unwrap())
-}
+use box_world::{KINDS, box_body, boxes};
 
 fn brute_force(body: &Body, world: &World, v: &RigidValidity, s: &Se3State) -> bool {
     let pose = v.pose_se3(s).to_parry();

@@ -1,6 +1,8 @@
 //! Import of MoveIt planning scenes: the MotionBenchMaker scenes of ../shared/data, and
 //! the error cases.
 
+mod common;
+
 use pathmodes::Error;
 use pathmodes::collision::{ShapeSpec, World};
 use pathmodes::io::{load_moveit_scene, parse_moveit_scene};
@@ -8,21 +10,7 @@ use std::path::{Path, PathBuf};
 
 /// The MotionBenchMaker folder, or `None` (with a message) when it is missing outside CI.
 fn mbm() -> Option<PathBuf> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/mbm");
-    if path.is_dir() {
-        return Some(path);
-    }
-    if std::env::var("CI").as_deref() == Ok("true") {
-        panic!(
-            "{} is missing, and CI=true: the shared data must be there",
-            path.display()
-        );
-    }
-    eprintln!(
-        "SKIPPED: {} is missing (set CI=true to make this fail)",
-        path.display()
-    );
-    None
+    common::shared("mbm")
 }
 
 fn close(a: f64, b: f64) -> bool {

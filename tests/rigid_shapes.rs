@@ -1,6 +1,9 @@
 //! Shape and pose specs as read from problem files, mesh files (OBJ, STL, DAE) as convex
 //! hulls and triangle meshes, and the real robot meshes of ../shared/data.
 
+mod common;
+
+use common::shared;
 use pathmodes::Error;
 use pathmodes::collision::{Body, PlacedShape, PoseSpec, ShapeSpec, World};
 use serde::{Deserialize, Serialize};
@@ -17,27 +20,6 @@ fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("pathmodes-rigid-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("create a scratch directory");
     dir
-}
-
-/// A file of ../shared/data, or `None` (with a message) when it is missing outside CI.
-fn shared(relative: &str) -> Option<PathBuf> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data")
-        .join(relative);
-    if path.exists() {
-        return Some(path);
-    }
-    if std::env::var("CI").as_deref() == Ok("true") {
-        panic!(
-            "{} is missing, and CI=true: the shared data must be there",
-            path.display()
-        );
-    }
-    eprintln!(
-        "SKIPPED: {} is missing (set CI=true to make this fail)",
-        path.display()
-    );
-    None
 }
 
 #[test]

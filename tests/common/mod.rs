@@ -18,3 +18,23 @@ pub fn world_files() -> Vec<PathBuf> {
     files.sort();
     files
 }
+
+/// A file or folder of the third-party data in ../shared/data, or `None` (with a message)
+/// when it is missing outside CI; with `CI=true` a missing file fails the test.
+pub fn shared(relative: &str) -> Option<PathBuf> {
+    let path = root().join("../shared/data").join(relative);
+    if path.exists() {
+        return Some(path);
+    }
+    if std::env::var("CI").as_deref() == Ok("true") {
+        panic!(
+            "{} is missing, and CI=true: the shared data must be there",
+            path.display()
+        );
+    }
+    eprintln!(
+        "SKIPPED: {} is missing (set CI=true to make this fail)",
+        path.display()
+    );
+    None
+}
