@@ -2,6 +2,9 @@
 //! motion check sees, agreement of the continuous check with a dense discrete one, every
 //! pair of shape kinds, and continuous checks plugged into a `Problem`.
 
+mod common;
+
+use common::{CUBE, CUBE_FACES, scratch};
 use parry3d::query;
 use pathmodes::collision::{Body, PlacedShape, PoseSpec, ShapeSpec, World};
 use pathmodes::prelude::*;
@@ -9,7 +12,7 @@ use pathmodes::problem::{PlannerParams, Problem};
 use pathmodes::space::{PlannerRng, Se2, Se3, Se3State};
 use pathmodes::validity::{ContinuousMotion, MotionValidator, MotionValidity, RigidValidity};
 use rand::{RngExt, SeedableRng};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 fn at(xyz: [f64; 3]) -> PoseSpec {
@@ -23,40 +26,17 @@ fn cuboid(half_extents: [f64; 3], pose: PoseSpec) -> PlacedShape {
     PlacedShape::new(ShapeSpec::Box { half_extents }, pose)
 }
 
-/// A scratch directory for generated mesh files, unique to this test process.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pathmodes-rigid-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("create a scratch directory");
-    dir
-}
-
 /// A closed cube mesh of half size `h` as OBJ text.
 fn cube_obj(h: f64) -> String {
     let mut s = String::new();
-    for k in 0..8 {
-        let c = |bit: usize| if k & bit != 0 { h } else { -h };
-        s += &format!("v {} {} {}\n", c(1), c(2), c(4));
+    for [x, y, z] in CUBE {
+        s += &format!("v {} {} {}\n", h * x, h * y, h * z);
     }
     for f in CUBE_FACES {
         s += &format!("f {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1);
     }
     s
 }
-
-const CUBE_FACES: [[usize; 3]; 12] = [
-    [0, 2, 1],
-    [1, 2, 3],
-    [4, 5, 6],
-    [5, 7, 6],
-    [0, 1, 4],
-    [1, 5, 4],
-    [2, 6, 3],
-    [3, 6, 7],
-    [0, 4, 2],
-    [2, 4, 6],
-    [1, 3, 5],
-    [3, 7, 5],
-];
 
 #[test]
 fn thin_wall_is_missed_by_coarse_discrete_checks_and_caught_by_the_sweep() {

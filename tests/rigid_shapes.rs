@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::shared;
+use common::{CUBE, CUBE_FACES, scratch, shared};
 use pathmodes::Error;
 use pathmodes::collision::{Body, PlacedShape, PoseSpec, ShapeSpec, World};
 use serde::{Deserialize, Serialize};
@@ -14,12 +14,6 @@ use std::path::{Path, PathBuf};
 struct File {
     robot: Vec<PlacedShape>,
     obstacles: Vec<PlacedShape>,
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pathmodes-rigid-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("create a scratch directory");
-    dir
 }
 
 #[test]
@@ -133,34 +127,9 @@ fn quaternions_are_normalized_with_a_note_and_zero_is_refused() {
     assert!(err.to_string().contains("zero"), "{err}");
 }
 
-const CUBE: [[f64; 3]; 8] = [
-    [-1.0, -1.0, -1.0],
-    [1.0, -1.0, -1.0],
-    [-1.0, 1.0, -1.0],
-    [1.0, 1.0, -1.0],
-    [-1.0, -1.0, 1.0],
-    [1.0, -1.0, 1.0],
-    [-1.0, 1.0, 1.0],
-    [1.0, 1.0, 1.0],
-];
-const FACES: [[usize; 3]; 12] = [
-    [0, 2, 1],
-    [1, 2, 3],
-    [4, 5, 6],
-    [5, 7, 6],
-    [0, 1, 4],
-    [1, 5, 4],
-    [2, 6, 3],
-    [3, 6, 7],
-    [0, 4, 2],
-    [2, 4, 6],
-    [1, 3, 5],
-    [3, 7, 5],
-];
-
 fn cube_stl() -> String {
     let mut s = String::from("solid cube\n");
-    for f in FACES {
+    for f in CUBE_FACES {
         s += " facet normal 0 0 0\n  outer loop\n";
         for v in f {
             let [x, y, z] = CUBE[v];
@@ -176,7 +145,7 @@ fn cube_obj() -> String {
     for [x, y, z] in CUBE {
         s += &format!("v {x} {y} {z}\n");
     }
-    for f in FACES {
+    for f in CUBE_FACES {
         s += &format!("f {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1);
     }
     s
@@ -184,7 +153,7 @@ fn cube_obj() -> String {
 
 fn cube_dae() -> String {
     let positions: Vec<String> = CUBE.iter().flatten().map(|c| c.to_string()).collect();
-    let indices: Vec<String> = FACES.iter().flatten().map(|i| i.to_string()).collect();
+    let indices: Vec<String> = CUBE_FACES.iter().flatten().map(|i| i.to_string()).collect();
     format!(
         r##"<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
