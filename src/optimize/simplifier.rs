@@ -187,6 +187,10 @@ impl<S: StateSpace> PathOptimizer<S> for Simplifier {
         }
         let mut out = path.to_vec();
         self.run_passes(problem, &mut out, seed);
+        if out == path {
+            // Nothing changed (the common case near convergence): no need to re-check.
+            return out;
+        }
         let before = problem.path_cost(path);
         let after = problem.path_cost(&out);
         let ends_kept = out.first() == path.first() && out.last() == path.last();
