@@ -1,4 +1,5 @@
-//! Atomic file writes: a temporary file in the same folder, then a rename.
+//! Reading text files, and atomic file writes (a temporary file in the same folder,
+//! then a rename).
 
 use crate::error::{Error, Result};
 use std::io::Write;
@@ -38,4 +39,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         let _ = std::fs::remove_file(&tmp);
     }
     result.map_err(io)
+}
+
+/// The text of the file at `path`, with the path in the error.
+pub(crate) fn read_text(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    })
 }

@@ -4,6 +4,7 @@ mod atomic;
 mod moveit_scene;
 mod problem_file;
 
+pub(crate) use atomic::read_text;
 pub use atomic::write_atomic;
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use problem_file::{

@@ -47,10 +47,7 @@ pub struct MoveItScene {
 
 /// Read the planning-scene YAML file at `path`.
 pub fn load_moveit_scene(path: &Path) -> Result<MoveItScene> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = super::read_text(path)?;
     parse_moveit_scene(&text, path)
 }
 

@@ -175,10 +175,7 @@ pub struct LoadedProblem {
 
 /// Read and check a problem file.
 pub fn load_problem(path: &Path) -> Result<LoadedProblem> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = super::read_text(path)?;
     let mut loaded = parse_problem(&text, path)?;
     loaded.path = Some(path.to_path_buf());
     Ok(loaded)
