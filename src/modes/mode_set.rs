@@ -20,6 +20,9 @@ pub struct ModeRecord {
     pub states: Vec<Vec<f64>>,
     /// The 3-D embedding of each state (z = 0 on the plane).
     pub points: Vec<[f64; 3]>,
+    /// The mode's homotopy class label where it can be computed exactly; `null` otherwise.
+    #[serde(default)]
+    pub class: Option<String>,
 }
 
 /// The result of one estimation run: the JSON written by `pathmodes run --json`.
@@ -75,6 +78,7 @@ impl<S: StateSpace> Estimate<S> {
                     iterations: m.iterations,
                     states: dense.iter().map(|s| problem.space.coordinates(s)).collect(),
                     points: dense.iter().map(|s| problem.space.embed(s)).collect(),
+                    class: None,
                 }
             })
             .collect();

@@ -72,3 +72,31 @@ pub const CUBE_FACES: [[usize; 3]; 12] = [
     [1, 3, 5],
     [3, 7, 5],
 ];
+
+/// A Python interpreter that can import every module in `modules`, for the tests that
+/// check our output with independent Python readers. It is `$PATHMODES_PYTHON`, or else
+/// the virtual environment `target/py` that `.ci/python-env` makes. `None` (with a message)
+/// when there is none outside CI; with `CI=true` a missing interpreter or module fails the
+/// test.
+pub fn python_with(modules: &[&str]) -> Option<PathBuf> {
+    let python = std::env::var_os("PATHMODES_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target/py/bin/python"));
+    let imports = format!("import {}", modules.join(", "));
+    let ok = std::process::Command::new(&python)
+        .args(["-c", &imports])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if ok {
+        return Some(python);
+    }
+    let why = format!(
+        "{} cannot `{imports}` (run .ci/python-env, or set PATHMODES_PYTHON)",
+        python.display()
+    );
+    if std::env::var("CI").as_deref() == Ok("true") {
+        panic!("{why}, and CI=true: the interoperability tests must run");
+    }
+    eprintln!("SKIPPED: {why}");
+    None
+}
