@@ -55,7 +55,15 @@ fn run_prints_a_table_and_writes_the_json_contract() {
         assert_eq!(points[0].as_array().unwrap().len(), 3);
         assert_eq!(points[0][2], 0.0);
         assert_eq!(states[0][0], 0.5);
+        assert!(m["class"].is_null() || m["class"].is_string());
     }
+    // The scene, for pictures and viewers: the two discs, start and goal.
+    let scene = &v["scene"];
+    assert_eq!(scene["space"]["kind"], "plane");
+    assert_eq!(scene["circles"].as_array().unwrap().len(), 2);
+    assert_eq!(scene["start"][0], 0.5);
+    assert_eq!(scene["start_point"][2], 0.0);
+    assert!(scene["params"]["epsilon"].as_f64().unwrap() > 0.0);
 }
 
 #[test]

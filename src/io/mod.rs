@@ -3,13 +3,16 @@
 mod atomic;
 mod moveit_scene;
 mod problem_file;
+mod scene;
 
 pub(crate) use atomic::read_text;
 pub use atomic::write_atomic;
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use problem_file::{
-    AnyProblem, Expect, LoadedProblem, ProblemFile, load_problem, parse_problem,
+    AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,
+    WorldSpec, load_problem, parse_problem,
 };
+pub use scene::Scene;
 
 /// Run `$body` with `$p` bound to the typed [`Problem`](crate::problem::Problem) inside
 /// an [`AnyProblem`], whatever its space.

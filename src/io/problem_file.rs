@@ -1,5 +1,6 @@
 //! Problem files (TOML): the schema and its conversion into a typed [`Problem`].
 
+use super::Scene;
 use crate::collision::{Body, PlacedShape, World};
 use crate::error::{Error, Result};
 use crate::problem::MotionCheck;
@@ -47,7 +48,7 @@ pub struct ProblemFile {
 }
 
 /// `[space]`: the kind and its shape parameters.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpaceSpec {
     /// One of [`SPACE_KINDS`].
@@ -71,7 +72,7 @@ pub struct SpaceSpec {
 
 /// `[robot]`: a ball (disc) robot on the plane and surfaces, a rigid body of shapes in
 /// `se2`/`se3`.
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobotSpec {
     /// Radius of the ball robot (0 for a point); plane and surfaces.
@@ -171,6 +172,8 @@ pub struct LoadedProblem {
     pub expect: Expect,
     /// The file it came from, if any.
     pub path: Option<PathBuf>,
+    /// What the problem looks like, for pictures and viewers.
+    pub scene: Scene,
 }
 
 /// Read and check a problem file.
@@ -211,11 +214,23 @@ pub fn parse_problem(text: &str, origin: &Path) -> Result<LoadedProblem> {
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
+    let described = file.clone();
     let problem = build(file, base)?;
+    let shapes = if matches!(problem, AnyProblem::Se2(_) | AnyProblem::Se3(_)) {
+        rigid_obstacles(&described, base)?
+    } else {
+        Vec::new()
+    };
+    let mut scene = Scene::of_file(&described, shapes);
+    crate::with_problem!(&problem, p => {
+        scene.start_point = p.space.embed(&p.start);
+        scene.goal_point = p.space.embed(&p.goal);
+    });
     Ok(LoadedProblem {
         problem,
         expect,
         path: None,
+        scene,
     })
 }
 
@@ -416,11 +431,7 @@ fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
         )));
     }
     let body = Arc::new(Body::from_specs(&file.robot.shapes, base)?);
-    let mut obstacles: Vec<PlacedShape> = obstacle_tables(&file.obstacles)?;
-    if let Some(scene) = &file.world.moveit_scene {
-        let scene = crate::io::load_moveit_scene(&base.join(scene))?;
-        obstacles.extend(scene.obstacles);
-    }
+    let obstacles = rigid_obstacles(&file, base)?;
     let world = Arc::new(World::from_specs(&obstacles, base)?);
     let weight = file.space.rotation_weight.unwrap_or_else(|| body.reach());
     if kind == "se2" {
@@ -434,6 +445,16 @@ fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
         let validity = RigidValidity::se3(&space, body, world);
         rigid_problem(file, space, validity).map(AnyProblem::Se3)
     }
+}
+
+/// A rigid problem's obstacles: its `[[obstacles]]` and those of its MoveIt scene.
+fn rigid_obstacles(file: &ProblemFile, base: &Path) -> Result<Vec<PlacedShape>> {
+    let mut obstacles: Vec<PlacedShape> = obstacle_tables(&file.obstacles)?;
+    if let Some(scene) = &file.world.moveit_scene {
+        let scene = crate::io::load_moveit_scene(&base.join(scene))?;
+        obstacles.extend(scene.obstacles);
+    }
+    Ok(obstacles)
 }
 
 /// The problem of a rigid body, with a continuous motion check (at the problem's own

@@ -46,6 +46,10 @@ pub struct ModeSet {
     pub iterations: u64,
     /// The modes, cheapest first.
     pub modes: Vec<ModeRecord>,
+    /// What the problem looks like (obstacles, start, goal, parameters), for `render` and
+    /// `export`; set by whoever knows the problem file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene: Option<crate::io::Scene>,
 }
 
 /// The full result of a run, with the modes' paths in the space's own state type.
@@ -92,6 +96,7 @@ impl<S: StateSpace> Estimate<S> {
             roadmap: self.roadmap,
             iterations: self.iterations,
             modes,
+            scene: None,
         }
     }
 }

@@ -23,7 +23,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         params.max_cost_ratio = Some(r);
     }
     params.validate()?;
-    let set = estimate(&loaded.problem);
+    let mut set = estimate(&loaded.problem);
+    set.scene = Some(loaded.scene.clone());
     print_mode_table(&set);
     if let Some(out) = args.json {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
