@@ -50,6 +50,9 @@ pub struct ModeSet {
     /// `export`; set by whoever knows the problem file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scene: Option<crate::io::Scene>,
+    /// For arms: the names of the joints a state's coordinates are positions of, in order.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_names: Option<Vec<String>>,
 }
 
 /// The full result of a run, with the modes' paths in the space's own state type.
@@ -97,6 +100,7 @@ impl<S: StateSpace> Estimate<S> {
             iterations: self.iterations,
             modes,
             scene: None,
+            joint_names: None,
         }
     }
 }
