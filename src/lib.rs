@@ -6,6 +6,7 @@ pub mod error;
 pub mod io;
 pub mod modes;
 pub mod optimize;
+pub mod planners;
 pub mod problem;
 pub mod roadmap;
 pub mod space;

@@ -2,6 +2,7 @@
 
 use super::{Estimate, ModeDatabase, Termination};
 use crate::optimize::{PathOptimizer, Simplifier};
+use crate::planners::{RrtConnect, SeedPlanner};
 use crate::problem::Problem;
 use crate::roadmap::SparseRoadmap;
 use crate::space::{PlannerRng, StateSpace};
@@ -67,6 +68,25 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x005e_ed0f_da7a_ba5e);
         let mut iterations = 0u64;
         let mut swept = false;
+        let mut first_path_s = None;
+        if params.seed_planner == SeedPlanner::RrtConnect {
+            // Its own random stream, so that the roadmap grows as without a seed.
+            let mut rng = PlannerRng::seed_from_u64(params.seed ^ 0x0bad_5eed_c0ec_7eed);
+            let rrt = RrtConnect {
+                time_limit: params.time_limit,
+                ..RrtConnect::default()
+            };
+            if let Some(path) = rrt.plan(problem, &mut rng) {
+                first_path_s = Some(started.elapsed().as_secs_f64());
+                database.propose(problem, &*self.optimizer, path);
+            }
+        }
+        // Roadmap paths are valid by construction: the first one is a first path.
+        let mut note_first_path = |proposals: &[Vec<S::State>]| {
+            if first_path_s.is_none() && !proposals.is_empty() {
+                first_path_s = Some(started.elapsed().as_secs_f64());
+            }
+        };
         let termination = loop {
             if let Some(t) = self.stop_condition(started, iterations) {
                 break t;
@@ -75,7 +95,9 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             if roadmap_done && !swept {
                 swept = true;
                 if params.final_sweep {
-                    for path in roadmap.sweep(problem) {
+                    let proposals = roadmap.sweep(problem);
+                    note_first_path(&proposals);
+                    for path in proposals {
                         database.propose(problem, &*self.optimizer, path);
                     }
                 }
@@ -85,6 +107,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             }
             if !roadmap_done {
                 let outcome = roadmap.step(problem, &mut sample_rng);
+                note_first_path(&outcome.proposals);
                 for path in outcome.proposals {
                     database.propose(problem, &*self.optimizer, path);
                 }
@@ -103,6 +126,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             time_s: started.elapsed().as_secs_f64(),
             roadmap: roadmap.stats(),
             iterations,
+            first_path_s,
         }
     }
 

@@ -44,6 +44,10 @@ pub struct ModeSet {
     pub roadmap: RoadmapStats,
     /// Estimator iterations (roadmap samples plus database steps).
     pub iterations: u64,
+    /// Seconds from the start of the run to the first valid start→goal path, from any
+    /// source (seed planner or roadmap); `null` when none was found.
+    #[serde(default)]
+    pub first_path_s: Option<f64>,
     /// The modes, cheapest first.
     pub modes: Vec<ModeRecord>,
     /// What the problem looks like (obstacles, start, goal, parameters), for `render` and
@@ -67,6 +71,8 @@ pub struct Estimate<S: StateSpace> {
     pub roadmap: RoadmapStats,
     /// Estimator iterations.
     pub iterations: u64,
+    /// Seconds to the first valid start→goal path (seed planner or roadmap), if any.
+    pub first_path_s: Option<f64>,
 }
 
 impl<S: StateSpace> Estimate<S> {
@@ -98,6 +104,7 @@ impl<S: StateSpace> Estimate<S> {
             time_s: self.time_s,
             roadmap: self.roadmap,
             iterations: self.iterations,
+            first_path_s: self.first_path_s,
             modes,
             scene: None,
             joint_names: None,

@@ -2,6 +2,7 @@
 
 use crate::error::{Error, Result};
 use crate::modes::Equivalence;
+use crate::planners::SeedPlanner;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of multi-mode estimation. Defaults are those of the paper (its appendix
@@ -61,6 +62,11 @@ pub struct PlannerParams {
     /// Largest perturbation of the optimizer's perturb pass, as a fraction of the space's
     /// maximum extent.
     pub perturb_fraction: f64,
+    /// The single-query planner run before the roadmap to seed the mode database with a
+    /// first path: `"rrt_connect"` (the default: a first path in milliseconds, so that
+    /// even an interrupted run returns one) or `"none"` (the first path comes from the
+    /// roadmap). See [`SeedPlanner`].
+    pub seed_planner: SeedPlanner,
 }
 
 /// What two paths of a rigid body are compared by (see [`PlannerParams::mode_distance`]).
@@ -106,6 +112,7 @@ impl Default for PlannerParams {
             motion: MotionCheck::Discrete,
             resolution: 0.01,
             perturb_fraction: 0.02,
+            seed_planner: SeedPlanner::RrtConnect,
         }
     }
 }
