@@ -92,6 +92,25 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// The roadmap converged (M consecutive failures) without connecting start and goal.
+    #[error(
+        "no path from start to goal in {problem}: the roadmap failed {failures} times in a row \
+         ({vertices} vertices) without connecting them"
+    )]
+    NoPath {
+        /// The problem's name.
+        problem: String,
+        /// M, the consecutive failures after which the roadmap gave up.
+        failures: u64,
+        /// Roadmap vertices at the end.
+        vertices: usize,
+    },
+    /// The user interrupted the work (Ctrl-C); what was found so far has been written.
+    #[error("interrupted: {what}")]
+    Interrupted {
+        /// What was done with the results found so far.
+        what: String,
+    },
 }
 
 /// `Result` with the crate's [`Error`].
@@ -107,9 +126,13 @@ impl Error {
     /// | 2 | bad command line (unknown flag, missing argument) |
     /// | 3 | bad input: a file that does not parse or a problem that makes no sense |
     /// | 4 | a file could not be read or written |
+    /// | 5 | no path: the roadmap converged without connecting start and goal |
+    /// | 130 | interrupted (Ctrl-C, 128 + SIGINT); the results found so far were written |
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Io { .. } => 4,
+            Error::NoPath { .. } => 5,
+            Error::Interrupted { .. } => 130,
             Error::Serialize { .. } => 1,
             _ => 3,
         }

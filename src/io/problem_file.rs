@@ -174,6 +174,9 @@ pub struct LoadedProblem {
     pub path: Option<PathBuf>,
     /// What the problem looks like, for pictures and viewers.
     pub scene: Scene,
+    /// Things the reader fixed and the user should know about (e.g. a non-unit quaternion
+    /// normalized); the command-line tool prints them on stderr.
+    pub warnings: Vec<String>,
 }
 
 /// Read and check a problem file.
@@ -215,9 +218,10 @@ pub fn parse_problem(text: &str, origin: &Path) -> Result<LoadedProblem> {
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
     let described = file.clone();
-    let problem = build(file, base)?;
+    let mut warnings = Vec::new();
+    let problem = build(file, base, &mut warnings)?;
     let shapes = if matches!(problem, AnyProblem::Se2(_) | AnyProblem::Se3(_)) {
-        rigid_obstacles(&described, base)?
+        rigid_obstacles(&described, base, &mut Vec::new())?
     } else {
         Vec::new()
     };
@@ -231,6 +235,7 @@ pub fn parse_problem(text: &str, origin: &Path) -> Result<LoadedProblem> {
         expect,
         path: None,
         scene,
+        warnings,
     })
 }
 
@@ -238,7 +243,7 @@ fn invalid(message: String) -> Error {
     Error::InvalidProblem { message }
 }
 
-fn build(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
+fn build(file: ProblemFile, base: &Path, warnings: &mut Vec<String>) -> Result<AnyProblem> {
     let r = file.robot.radius;
     if !(r.is_finite() && r >= 0.0) {
         return Err(invalid(format!(
@@ -290,7 +295,7 @@ fn build(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
                 "robot.radius is for the plane and surfaces; a {kind} robot is a list of [[robot.shapes]]"
             )));
         }
-        return build_rigid(file, base);
+        return build_rigid(file, base, warnings);
     }
     if !file.robot.shapes.is_empty() {
         return Err(invalid(format!(
@@ -423,7 +428,11 @@ fn obstacle_tables<T: serde::de::DeserializeOwned>(tables: &[toml::Table]) -> Re
         .collect()
 }
 
-fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
+fn build_rigid(
+    file: ProblemFile,
+    base: &Path,
+    warnings: &mut Vec<String>,
+) -> Result<AnyProblem> {
     let kind = file.space.kind.as_str();
     if file.robot.shapes.is_empty() {
         return Err(invalid(format!(
@@ -431,8 +440,15 @@ fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
         )));
     }
     let body = Arc::new(Body::from_specs(&file.robot.shapes, base)?);
-    let obstacles = rigid_obstacles(&file, base)?;
+    let obstacles = rigid_obstacles(&file, base, warnings)?;
     let world = Arc::new(World::from_specs(&obstacles, base)?);
+    warnings.extend(body.notes().iter().map(|n| format!("robot.shapes: {n}")));
+    warnings.extend(world.notes().iter().cloned());
+    if kind == "se3" {
+        for (what, c) in [("query.start", &file.query.start), ("query.goal", &file.query.goal)] {
+            warnings.extend(quaternion_note(what, c));
+        }
+    }
     let weight = file.space.rotation_weight.unwrap_or_else(|| body.reach());
     if kind == "se2" {
         let b = bounds_of(kind, file.space.bounds.as_deref(), 2)?;
@@ -448,10 +464,16 @@ fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
 }
 
 /// A rigid problem's obstacles: its `[[obstacles]]` and those of its MoveIt scene.
-fn rigid_obstacles(file: &ProblemFile, base: &Path) -> Result<Vec<PlacedShape>> {
+fn rigid_obstacles(
+    file: &ProblemFile,
+    base: &Path,
+    warnings: &mut Vec<String>,
+) -> Result<Vec<PlacedShape>> {
     let mut obstacles: Vec<PlacedShape> = obstacle_tables(&file.obstacles)?;
     if let Some(scene) = &file.world.moveit_scene {
-        let scene = crate::io::load_moveit_scene(&base.join(scene))?;
+        let path = base.join(scene);
+        let scene = crate::io::load_moveit_scene(&path)?;
+        warnings.extend(scene.notes.iter().map(|n| format!("{}: {n}", path.display())));
         obstacles.extend(scene.obstacles);
     }
     Ok(obstacles)
@@ -472,6 +494,17 @@ where
         problem.with_motion(ContinuousMotion::new(validity, resolution))
     } else {
         problem
+    })
+}
+
+/// A warning when the quaternion of an se3 state `[x, y, z, qx, qy, qz, qw]` is not of
+/// unit length (the space normalizes it; a zero one is an error there).
+fn quaternion_note(what: &str, c: &[f64]) -> Option<String> {
+    let q = c.get(3..7)?;
+    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (n.is_finite() && n > 0.0 && (n - 1.0).abs() > 1e-6).then(|| {
+        let unit: Vec<f64> = q.iter().map(|x| x / n).collect();
+        format!("{what}: quaternion {q:?} has norm {n}; normalized to {unit:?}")
     })
 }
 

@@ -1,6 +1,6 @@
 //! [`Estimator`]: the multi-mode estimation loop (roadmap ⇄ mode database ⇄ optimizer).
 
-use super::{Estimate, ModeDatabase, Termination};
+use super::{Estimate, ModeDatabase, Progress, Termination};
 use crate::optimize::{PathOptimizer, Simplifier};
 use crate::problem::Problem;
 use crate::roadmap::SparseRoadmap;
@@ -32,6 +32,7 @@ pub struct Estimator<'a, S: StateSpace> {
     problem: &'a Problem<S>,
     optimizer: Box<dyn PathOptimizer<S> + 'a>,
     interrupt: Option<Arc<AtomicBool>>,
+    progress: Option<Box<dyn Fn(&Progress) + 'a>>,
 }
 
 impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
@@ -41,6 +42,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             problem,
             optimizer: Box::new(Simplifier::default()),
             interrupt: None,
+            progress: None,
         }
     }
 
@@ -53,6 +55,13 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
     /// Stop (and return what was found) as soon as `flag` becomes true.
     pub fn with_interrupt(mut self, flag: Arc<AtomicBool>) -> Self {
         self.interrupt = Some(flag);
+        self
+    }
+
+    /// Call `observer` once per iteration with a snapshot of the run (for progress bars;
+    /// it should return quickly, e.g. by rate-limiting what it draws).
+    pub fn with_progress(mut self, observer: impl Fn(&Progress) + 'a) -> Self {
+        self.progress = Some(Box::new(observer));
         self
     }
 
@@ -75,8 +84,17 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             if roadmap_done && !swept {
                 swept = true;
                 if params.final_sweep {
-                    for path in roadmap.sweep(problem) {
-                        database.propose(problem, &*self.optimizer, path);
+                    // One proposal costs an optimizer iteration; on a big roadmap the whole
+                    // sweep takes long, so the stop conditions are polled between proposals.
+                    let stopped = roadmap.sweep(problem).into_iter().find_map(|path| {
+                        let stop = self.stop_condition(started, iterations);
+                        if stop.is_none() {
+                            database.propose(problem, &*self.optimizer, path);
+                        }
+                        stop
+                    });
+                    if let Some(t) = stopped {
+                        break t;
                     }
                 }
             }
@@ -91,6 +109,9 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             }
             database.step(problem, &*self.optimizer, &mut pick_rng);
             iterations += 1;
+            if let Some(observe) = &self.progress {
+                observe(&snapshot(&roadmap, &database, iterations, started));
+            }
         };
         let mut modes = database.into_modes();
         if let (Some(ratio), Some(best)) = (params.max_cost_ratio, modes.first()) {
@@ -126,5 +147,24 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             return Some(Termination::TimeLimit);
         }
         None
+    }
+}
+
+fn snapshot<S: StateSpace>(
+    roadmap: &SparseRoadmap<S>,
+    database: &ModeDatabase<S>,
+    iterations: u64,
+    started: Instant,
+) -> Progress {
+    let stats = roadmap.stats();
+    Progress {
+        iterations,
+        elapsed_s: started.elapsed().as_secs_f64(),
+        vertices: stats.vertices,
+        edges: stats.edges,
+        failures: roadmap.failures(),
+        max_failures: roadmap.max_failures(),
+        modes: database.modes().len(),
+        converged_modes: database.modes().iter().filter(|m| m.converged).count(),
     }
 }

@@ -5,6 +5,7 @@ mod estimator;
 mod hausdorff;
 mod mode;
 mod mode_set;
+mod progress;
 mod termination;
 
 pub use database::ModeDatabase;
@@ -13,4 +14,5 @@ pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_boun
 pub(crate) use hausdorff::{point_hausdorff, positions};
 pub use mode::Mode;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
+pub use progress::Progress;
 pub use termination::Termination;

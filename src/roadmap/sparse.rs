@@ -98,6 +98,11 @@ impl<S: StateSpace> SparseRoadmap<S> {
         self.failures
     }
 
+    /// M: the number of consecutive failures after which the roadmap has converged.
+    pub fn max_failures(&self) -> u64 {
+        self.max_failures
+    }
+
     /// Whether M consecutive samples have failed.
     pub fn converged(&self) -> bool {
         self.failures >= self.max_failures

@@ -11,6 +11,9 @@ pub struct Cli {
     /// What to do (default: a demo run on the punctured sphere).
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// No progress bars on stderr (they are also hidden when stderr is not a terminal).
+    #[arg(long, global = true)]
+    pub quiet: bool,
 }
 
 /// The subcommands.
@@ -114,6 +117,18 @@ mod tests {
                 .command
                 .is_none()
         );
+    }
+
+    #[test]
+    fn quiet_is_accepted_before_and_after_the_command() {
+        for args in [
+            &["pathmodes", "--quiet", "run", "w.toml"][..],
+            &["pathmodes", "run", "w.toml", "--quiet"][..],
+            &["pathmodes", "bench", "paper", "--quiet"][..],
+        ] {
+            assert!(Cli::try_parse_from(args).unwrap().quiet, "{args:?}");
+        }
+        assert!(!Cli::try_parse_from(["pathmodes", "run", "w.toml"]).unwrap().quiet);
     }
 
     #[test]

@@ -2,6 +2,8 @@
 
 mod cli;
 mod commands;
+mod interrupt;
+mod progress;
 
 use clap::Parser;
 

@@ -2,7 +2,10 @@
 
 use super::run::estimate;
 use crate::cli::BenchPaperArgs;
+use crate::interrupt;
+use crate::progress::Bars;
 use anyhow::Context;
+use pathmodes::Termination;
 use pathmodes::io::{parse_problem, write_atomic};
 use serde::Serialize;
 
@@ -97,6 +100,9 @@ struct Row {
 
 #[derive(Serialize)]
 struct Report {
+    /// `"completed"`, or `"interrupted"` when Ctrl-C stopped the benchmark: the rows then
+    /// hold the runs completed before it (the interrupted run is left out).
+    termination: &'static str,
     rows: Vec<Row>,
 }
 
@@ -124,10 +130,15 @@ fn spread(xs: &[f64]) -> Spread {
 }
 
 /// `pathmodes bench paper`.
-pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
+pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
     anyhow::ensure!(args.runs >= 1, "--runs must be at least 1");
+    let stop = interrupt::install();
+    let bars = Bars::new(quiet);
     let mut rows = Vec::new();
     for paper in &PAPER {
+        if interrupt::raised(&stop) {
+            break;
+        }
         let mut times = Vec::new();
         let mut modes = Vec::new();
         let mut vertices = Vec::new();
@@ -138,8 +149,12 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
             params.seed = u64::from(run) + 1;
             params.max_cost_ratio = args.max_cost_ratio;
             params.validate()?;
-            let set = estimate(&loaded.problem);
-            eprintln!(
+            bars.start(format!("{} seed {}", paper.surface, run + 1));
+            let set = estimate(&loaded.problem, &stop, &bars);
+            if set.termination == Termination::Interrupted {
+                break;
+            }
+            bars.println(format!(
                 "{:>7} seed {:>3}: {} modes, {:.3} s, {} vertices, {}",
                 paper.surface,
                 run + 1,
@@ -147,11 +162,14 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
                 set.time_s,
                 set.roadmap.vertices,
                 set.termination
-            );
+            ));
             times.push(set.time_s);
             modes.push(set.modes.len());
             vertices.push(set.roadmap.vertices as f64);
             converged += usize::from(set.converged);
+        }
+        if times.is_empty() {
+            break;
         }
         rows.push(Row {
             surface: paper.surface.into(),
@@ -174,11 +192,23 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
             },
         });
     }
+    bars.finish();
     print_table(&rows);
-    if let Some(out) = args.json {
-        let text =
-            serde_json::to_string_pretty(&Report { rows }).context("serializing the table")?;
-        write_atomic(&out, text.as_bytes())?;
+    let interrupted = interrupt::raised(&stop);
+    let report = Report {
+        termination: if interrupted { "interrupted" } else { "completed" },
+        rows,
+    };
+    if let Some(out) = &args.json {
+        let text = serde_json::to_string_pretty(&report).context("serializing the table")?;
+        write_atomic(out, text.as_bytes())?;
+    }
+    if interrupted {
+        let runs: usize = report.rows.iter().map(|r| r.runs).sum();
+        return Err(pathmodes::Error::Interrupted {
+            what: format!("the table holds the {runs} runs completed before Ctrl-C"),
+        }
+        .into());
     }
     Ok(())
 }

@@ -8,11 +8,12 @@ use crate::cli::{BenchCommand, Cli, Command};
 
 /// Run the command the user asked for.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
+    let quiet = cli.quiet;
     match cli.command {
-        None => run::demo(),
-        Some(Command::Run(args)) => run::run(args),
+        None => run::demo(quiet),
+        Some(Command::Run(args)) => run::run(args, quiet),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
-        }) => bench_paper::bench_paper(args),
+        }) => bench_paper::bench_paper(args, quiet),
     }
 }

@@ -2,16 +2,24 @@
 
 use super::report::print_mode_table;
 use crate::cli::RunArgs;
+use crate::interrupt;
+use crate::progress::Bars;
 use anyhow::Context;
-use pathmodes::io::{load_problem, parse_problem, write_atomic};
-use pathmodes::{Estimator, ModeSet, with_problem};
+use pathmodes::io::{AnyProblem, load_problem, parse_problem, write_atomic};
+use pathmodes::{Estimator, ModeSet, Termination, with_problem};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 
 /// The default demo problem: the paper's punctured sphere.
 const DEMO: &str = include_str!("../../../../worlds/sphere.toml");
 
 /// `pathmodes run`.
-pub fn run(args: RunArgs) -> anyhow::Result<()> {
+pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
+    let interrupt = interrupt::install();
     let mut loaded = load_problem(&args.file)?;
+    for w in &loaded.warnings {
+        eprintln!("warning: {w}");
+    }
     let params = loaded.problem.params_mut();
     if let Some(seed) = args.seed {
         params.seed = seed;
@@ -23,27 +31,72 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         params.max_cost_ratio = Some(r);
     }
     params.validate()?;
-    let mut set = estimate(&loaded.problem);
+    let bars = Bars::new(quiet);
+    bars.start(loaded.problem.name());
+    let mut set = estimate(&loaded.problem, &interrupt, &bars);
+    bars.finish();
     set.scene = Some(loaded.scene.clone());
     print_mode_table(&set);
-    if let Some(out) = args.json {
+    if let Some(out) = &args.json {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
-        write_atomic(&out, text.as_bytes())?;
+        write_atomic(out, text.as_bytes())?;
     }
-    Ok(())
+    outcome(&set, loaded.problem.params().max_failures, args.json.as_deref())
 }
 
-/// Run the estimator on any problem and summarize.
-pub fn estimate(problem: &pathmodes::io::AnyProblem) -> ModeSet {
-    with_problem!(problem, p => Estimator::new(p).run().to_mode_set(p))
+/// Run the estimator on any problem, stopping when `interrupt` is raised, with progress
+/// on `bars`.
+pub fn estimate(problem: &AnyProblem, interrupt: &Arc<AtomicBool>, bars: &Bars) -> ModeSet {
+    with_problem!(problem, p => Estimator::new(p)
+        .with_interrupt(interrupt.clone())
+        .with_progress(bars.estimator())
+        .run()
+        .to_mode_set(p))
+}
+
+/// The error a finished run ends with: none when it found modes or stopped at a limit,
+/// [`pathmodes::Error::Interrupted`] after Ctrl-C, [`pathmodes::Error::NoPath`] when the
+/// roadmap converged without connecting start and goal.
+pub fn outcome(
+    set: &ModeSet,
+    max_failures: u64,
+    written: Option<&std::path::Path>,
+) -> anyhow::Result<()> {
+    match set.termination {
+        Termination::Interrupted => {
+            let saved = match written {
+                Some(path) => format!("; written to {}", path.display()),
+                None => String::new(),
+            };
+            Err(pathmodes::Error::Interrupted {
+                what: format!(
+                    "stopped after {:.3} s with the {} modes found so far{saved}",
+                    set.time_s,
+                    set.modes.len()
+                ),
+            }
+            .into())
+        }
+        Termination::Converged if set.modes.is_empty() => Err(pathmodes::Error::NoPath {
+            problem: set.problem.clone(),
+            failures: max_failures,
+            vertices: set.roadmap.vertices,
+        }
+        .into()),
+        _ => Ok(()),
+    }
 }
 
 /// `pathmodes` with no arguments.
-pub fn demo() -> anyhow::Result<()> {
+pub fn demo(quiet: bool) -> anyhow::Result<()> {
+    let interrupt = interrupt::install();
     println!("pathmodes demo: the punctured sphere of Orthey et al. (worlds/sphere.toml)");
     println!("run `pathmodes --help` for the commands\n");
     let loaded = parse_problem(DEMO, "worlds/sphere.toml".as_ref())?;
-    let set = estimate(&loaded.problem);
+    let bars = Bars::new(quiet);
+    bars.start(loaded.problem.name());
+    let set = estimate(&loaded.problem, &interrupt, &bars);
+    bars.finish();
     print_mode_table(&set);
-    Ok(())
+    outcome(&set, loaded.problem.params().max_failures, None)
 }
