@@ -43,8 +43,18 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// The text of the file at `path`, with the path in the error.
 pub(crate) fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|source| Error::Io {
-        path: path.to_path_buf(),
-        source,
+    std::fs::read_to_string(path).map_err(|source| {
+        // Bytes that are not text are bad input (exit code 3), not an I/O failure.
+        if source.kind() == std::io::ErrorKind::InvalidData {
+            Error::Parse {
+                path: path.to_path_buf(),
+                message: "not UTF-8 text".into(),
+            }
+        } else {
+            Error::Io {
+                path: path.to_path_buf(),
+                source,
+            }
+        }
     })
 }

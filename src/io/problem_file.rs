@@ -536,7 +536,10 @@ fn plane_world(tables: &[toml::Table], robot_radius: f64) -> Result<PlaneObstacl
             world.circles.push(c);
         } else if let Some(p) = &o.polygon {
             polygons.push(
-                Polygon::new(p.clone()).map_err(|e| invalid(format!("obstacles[{i}]: {e}")))?,
+                Polygon::new(p.clone()).map_err(|e| match e {
+                    Error::InvalidProblem { message } => invalid(format!("obstacles[{i}]: {message}")),
+                    other => other,
+                })?,
             );
         } else {
             return Err(invalid(format!(
