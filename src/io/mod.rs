@@ -6,7 +6,7 @@ mod problem_file;
 mod scene;
 
 pub(crate) use atomic::read_text;
-pub use atomic::write_atomic;
+pub use atomic::{AtomicFile, write_atomic};
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use problem_file::{
     AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,
