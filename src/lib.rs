@@ -3,6 +3,7 @@
 
 pub mod collision;
 pub mod error;
+pub mod homotopy;
 pub mod io;
 pub mod modes;
 pub mod optimize;

@@ -53,6 +53,10 @@ pub struct ModeSet {
     /// For arms: the names of the joints a state's coordinates are positions of, in order.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_names: Option<Vec<String>>,
+    /// How many distinct class labels the modes carry and which modes share one; set by
+    /// [`label_modes`](crate::homotopy::label_modes).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub classes: Option<crate::homotopy::Classes>,
 }
 
 /// The full result of a run, with the modes' paths in the space's own state type.
@@ -101,6 +105,7 @@ impl<S: StateSpace> Estimate<S> {
             modes,
             scene: None,
             joint_names: None,
+            classes: None,
         }
     }
 }

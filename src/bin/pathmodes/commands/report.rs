@@ -5,16 +5,17 @@ use pathmodes::ModeSet;
 /// The modes as a table, and a summary line.
 pub fn print_mode_table(set: &ModeSet) {
     println!(
-        "{:>4}  {:>10}  {:>7}  {:>9}",
+        "{:>4}  {:>10}  {:>7}  {:>9}  class",
         "mode", "cost", "states", "converged"
     );
     for (i, m) in set.modes.iter().enumerate() {
         println!(
-            "{:>4}  {:>10.4}  {:>7}  {:>9}",
+            "{:>4}  {:>10.4}  {:>7}  {:>9}  {}",
             i,
             m.cost,
             m.states.len(),
-            if m.converged { "yes" } else { "no" }
+            if m.converged { "yes" } else { "no" },
+            m.class.as_deref().unwrap_or("-")
         );
     }
     let converged = set.modes.iter().filter(|m| m.converged).count();
@@ -29,4 +30,13 @@ pub fn print_mode_table(set: &ModeSet) {
         set.roadmap.edges,
         set.termination
     );
+    if let Some(c) = &set.classes {
+        let shared: Vec<String> = c.shared.iter().map(|[i, j]| format!("{i}={j}")).collect();
+        println!(
+            "classes: {} distinct among {} labelled modes; shared: {}",
+            c.distinct,
+            set.modes.len() - c.unlabelled,
+            if shared.is_empty() { "none".to_string() } else { shared.join(", ") }
+        );
+    }
 }

@@ -25,6 +25,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     params.validate()?;
     let mut set = estimate(&loaded.problem);
     set.scene = Some(loaded.scene.clone());
+    pathmodes::homotopy::label_modes(&mut set);
     print_mode_table(&set);
     if let Some(out) = args.json {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;

@@ -1,0 +1,151 @@
+//! [`label`]: a path's homotopy class label, computed from the [`Scene`] alone (so that a
+//! result file can be labelled again without its problem file).
+
+use super::cover::Cover;
+use super::h_signature::{h_signature, plane_word, polygon_interior_point};
+use super::sphere::SphereCuts;
+use super::surface_word::{CutSystem, deck_label};
+use super::Word;
+use crate::io::Scene;
+use crate::space::{Klein, Mobius, Torus};
+
+/// The label of the path `states` (state coordinates, as in a result's `states`) in
+/// `scene`, or `None` where the class cannot be computed exactly (SE(3), arms, unknown
+/// spaces, degenerate layouts).
+///
+/// | space | label |
+/// |---|---|
+/// | plane | `h(…)`: the H-signature, one integer per obstacle (circles, then polygons) |
+/// | sphere | reduced word in `c2, …, ck` (cuts from hole 1 to hole i); `1` with < 2 holes |
+/// | torus, Klein bottle | reduced word in `a`, `b`, `c2, …` (cuts through the holes) |
+/// | Möbius strip | reduced word in `a`, `b` (cut above / below hole 1), `c2, …` |
+/// | no holes (torus, Möbius, Klein) | `a^k b^m`, the deck transformation |
+///
+/// ```
+/// use pathmodes::homotopy::label;
+/// let loaded = pathmodes::io::load_problem("worlds/plane-one-disc.toml".as_ref()).unwrap();
+/// let above = [vec![0.5, 5.0], vec![5.0, 7.0], vec![9.5, 5.0]];
+/// let below = [vec![0.5, 5.0], vec![5.0, 3.0], vec![9.5, 5.0]];
+/// assert_eq!(label(&loaded.scene, &above).as_deref(), Some("h(1)"));
+/// assert_eq!(label(&loaded.scene, &below).as_deref(), Some("h(0)"));
+/// ```
+pub fn label(scene: &Scene, states: &[Vec<f64>]) -> Option<String> {
+    let kind = scene.space.as_ref()?.kind.as_str();
+    let two: Vec<[f64; 2]> = states
+        .iter()
+        .map(|s| (s.len() == 2 && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
+        .collect::<Option<_>>()?;
+    if two.len() < 2 {
+        return None;
+    }
+    match kind {
+        "plane" => {
+            let points = plane_points(scene)?;
+            let h = h_signature(&points, &two);
+            let parts: Vec<String> = h.iter().map(i64::to_string).collect();
+            Some(format!("h({})", parts.join(",")))
+        }
+        "sphere" => {
+            let points = sphere_points(scene)?;
+            let cuts = SphereCuts::new(&points)?;
+            let path: Vec<[f64; 3]> = two.iter().map(|&[t, p]| unit(t, p)).collect();
+            Some(cuts.word(&path).format(&cuts.names()))
+        }
+        "torus" | "mobius" | "klein" => {
+            let (cover, points, half_width) = surface_points(scene, kind)?;
+            if points.is_empty() {
+                return deck_label(cover, &two);
+            }
+            let cuts = CutSystem::new(cover, &points, half_width)?;
+            Some(cuts.word(&two).format(&cuts.names()))
+        }
+        _ => None,
+    }
+}
+
+/// The exact homotopy class of a plane path as a reduced word (the H-signature is its
+/// abelianization); `None` off the plane.
+pub fn plane_class(scene: &Scene, path: &[[f64; 2]]) -> Option<Word> {
+    let points = plane_points(scene)?;
+    Some(plane_word(&points, path))
+}
+
+/// One representative point per plane obstacle: circle centres, then a point inside
+/// each polygon.
+pub fn plane_points(scene: &Scene) -> Option<Vec<[f64; 2]>> {
+    let mut points: Vec<[f64; 2]> = scene.circles.iter().map(|c| c.center).collect();
+    for polygon in &scene.polygons {
+        points.push(polygon_interior_point(polygon)?);
+    }
+    Some(points)
+}
+
+/// The sphere's holes: the direction of every ball whose centre direction is blocked
+/// (balls that do not reach the surface there are no holes).
+fn sphere_points(scene: &Scene) -> Option<Vec<[f64; 3]>> {
+    let radius = scene.space.as_ref()?.radius.unwrap_or(1.0);
+    let mut points = Vec::new();
+    for ball in &scene.balls {
+        let c = ball.center;
+        let n = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+        if n == 0.0 {
+            return None;
+        }
+        let dir = [c[0] / n, c[1] / n, c[2] / n];
+        if (n - radius).abs() < ball.radius + scene.robot.radius {
+            points.push(dir);
+        }
+    }
+    Some(points)
+}
+
+/// The cover of a torus, Möbius strip or Klein bottle, and one point inside each hole:
+/// the surface point closest to the ball's centre, where that point is blocked.
+fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f64)> {
+    use crate::space::StateSpace;
+    let spec = scene.space.as_ref()?;
+    let reach = scene.robot.radius;
+    let blocked = |p: [f64; 3], c: [f64; 3], r: f64| {
+        let d2: f64 = (0..3).map(|i| (p[i] - c[i]).powi(2)).sum();
+        d2.sqrt() < r + reach
+    };
+    let mut points = Vec::new();
+    match kind {
+        "torus" => {
+            let t = Torus::new(spec.major_radius.unwrap_or(1.0), spec.minor_radius.unwrap_or(0.6)).ok()?;
+            for b in &scene.balls {
+                let s = t.project(b.center);
+                if blocked(t.embed(&s), b.center, b.radius) {
+                    points.push(s);
+                }
+            }
+            Some((Cover::Torus, points, 0.0))
+        }
+        "mobius" => {
+            let m = Mobius::new(spec.radius.unwrap_or(1.0), spec.half_width.unwrap_or(0.5)).ok()?;
+            for b in &scene.balls {
+                let s = m.project(b.center);
+                if blocked(m.embed(&s), b.center, b.radius) {
+                    points.push(s);
+                }
+            }
+            Some((Cover::Mobius, points, m.half_width()))
+        }
+        _ => {
+            let k = Klein::new();
+            for b in &scene.balls {
+                let s = k.project(b.center);
+                if blocked(k.embed(&s), b.center, b.radius) {
+                    points.push(s);
+                }
+            }
+            Some((Cover::Klein, points, 0.0))
+        }
+    }
+}
+
+fn unit(theta: f64, phi: f64) -> [f64; 3] {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = phi.sin_cos();
+    [sp * ct, sp * st, cp]
+}

@@ -1,0 +1,20 @@
+//! Homotopy class labels where they can be computed exactly: the plane (H-signature),
+//! the sphere (winding numbers round the holes), the torus, Möbius strip and Klein bottle
+//! (reduced words of cut crossings); and a ground truth of taut paths on the plane to
+//! check a run against.
+
+mod classes;
+mod cover;
+mod h_signature;
+mod label;
+mod sphere;
+mod surface_word;
+mod word;
+
+pub use classes::{Classes, label_modes};
+pub use cover::{Cover, Deck};
+pub use h_signature::{h_signature, plane_word, polygon_interior_point};
+pub use label::{label, plane_class, plane_points};
+pub use sphere::SphereCuts;
+pub use surface_word::{CutSystem, deck_label};
+pub use word::Word;
