@@ -92,6 +92,14 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// `pathmodes verify` found a run that misses a required mode or reports a false one.
+    #[error("verification failed: {missed} required taut paths missed, {false_modes} modes not taut")]
+    Verification {
+        /// Required taut paths no mode is.
+        missed: usize,
+        /// Modes that are no taut path.
+        false_modes: usize,
+    },
 }
 
 /// `Result` with the crate's [`Error`].
@@ -107,10 +115,12 @@ impl Error {
     /// | 2 | bad command line (unknown flag, missing argument) |
     /// | 3 | bad input: a file that does not parse or a problem that makes no sense |
     /// | 4 | a file could not be read or written |
+    /// | 5 | `verify`: the run missed a required mode or reported a false one |
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Io { .. } => 4,
             Error::Serialize { .. } => 1,
+            Error::Verification { .. } => 5,
             _ => 3,
         }
     }

@@ -9,6 +9,8 @@ mod h_signature;
 mod label;
 mod sphere;
 mod surface_word;
+mod taut;
+mod verify;
 mod word;
 
 pub use classes::{Classes, label_modes};
@@ -17,4 +19,6 @@ pub use h_signature::{h_signature, plane_word, polygon_interior_point};
 pub use label::{label, plane_class, plane_points};
 pub use sphere::SphereCuts;
 pub use surface_word::{CutSystem, deck_label};
+pub use taut::{TautPath, taut_paths};
+pub use verify::{LENGTH_TOLERANCE, ModeCheck, REQUIRED_RATIO, TruthPath, Verification, verify};
 pub use word::Word;

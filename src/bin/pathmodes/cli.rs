@@ -18,6 +18,8 @@ pub struct Cli {
 pub enum Command {
     /// Estimate the modes of a problem file and print them.
     Run(RunArgs),
+    /// Check a run's modes against the taut-path ground truth of its plane problem.
+    Verify(VerifyArgs),
     /// Benchmarks.
     Bench {
         /// Which benchmark.
@@ -42,6 +44,19 @@ pub struct RunArgs {
     #[arg(long)]
     pub max_cost_ratio: Option<f64>,
     /// Write the result as JSON to this file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// `pathmodes verify`.
+#[derive(Debug, clap::Args)]
+pub struct VerifyArgs {
+    /// Result file of `pathmodes run --json`.
+    pub result: PathBuf,
+    /// The problem file the result was computed from.
+    #[arg(long)]
+    pub problem: PathBuf,
+    /// Write the comparison as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
 }
@@ -104,6 +119,17 @@ mod tests {
             panic!("expected bench paper")
         };
         assert_eq!(args.runs, 10);
+    }
+
+    #[test]
+    fn parses_verify() {
+        let cli =
+            Cli::try_parse_from(["pathmodes", "verify", "r.json", "--problem", "p.toml"]).unwrap();
+        let Some(Command::Verify(args)) = cli.command else {
+            panic!("expected verify")
+        };
+        assert_eq!(args.problem, PathBuf::from("p.toml"));
+        assert!(Cli::try_parse_from(["pathmodes", "verify", "r.json"]).is_err());
     }
 
     #[test]

@@ -3,6 +3,7 @@
 mod bench_paper;
 mod report;
 mod run;
+mod verify;
 
 use crate::cli::{BenchCommand, Cli, Command};
 
@@ -11,6 +12,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         None => run::demo(),
         Some(Command::Run(args)) => run::run(args),
+        Some(Command::Verify(args)) => verify::verify(args),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
         }) => bench_paper::bench_paper(args),
