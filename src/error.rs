@@ -111,6 +111,14 @@ pub enum Error {
         /// What was done with the results found so far.
         what: String,
     },
+    /// `pathmodes verify` found a run that misses a required mode or reports a false one.
+    #[error("verification failed: {missed} required taut paths missed, {false_modes} modes not taut")]
+    Verification {
+        /// Required taut paths no mode is.
+        missed: usize,
+        /// Modes that are no taut path.
+        false_modes: usize,
+    },
 }
 
 /// `Result` with the crate's [`Error`].
@@ -127,6 +135,7 @@ impl Error {
     /// | 3 | bad input: a file that does not parse or a problem that makes no sense |
     /// | 4 | a file could not be read or written |
     /// | 5 | no path: the roadmap converged without connecting start and goal |
+    /// | 6 | `verify`: the run missed a required mode or reported a false one |
     /// | 130 | interrupted (Ctrl-C, 128 + SIGINT); the results found so far were written |
     pub fn exit_code(&self) -> i32 {
         match self {
@@ -134,6 +143,7 @@ impl Error {
             Error::NoPath { .. } => 5,
             Error::Interrupted { .. } => 130,
             Error::Serialize { .. } => 1,
+            Error::Verification { .. } => 6,
             _ => 3,
         }
     }
