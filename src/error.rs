@@ -92,6 +92,15 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// An MCAP file cannot be written or read back (not MCAP, a missing channel, a message
+    /// that is not the JSON its schema says).
+    #[error("{path}: MCAP: {message}")]
+    Mcap {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
 }
 
 /// `Result` with the crate's [`Error`].

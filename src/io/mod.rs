@@ -1,12 +1,15 @@
 //! Reading problem files and writing results.
 
 mod atomic;
+pub mod mcap;
 mod moveit_scene;
+mod path_database;
 mod problem_file;
 mod scene;
 
 pub(crate) use atomic::read_text;
 pub use atomic::write_atomic;
+pub use path_database::{RecordedPath, read_path_database};
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use problem_file::{
     AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,

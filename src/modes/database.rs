@@ -28,13 +28,30 @@ pub(crate) fn iteration_seed(seed: u64, id: u64, iteration: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// The spacing of the densified paths that equivalence tests compare: ε / 5.
+pub(crate) fn comparison_step<S: StateSpace>(problem: &Problem<S>) -> f64 {
+    problem.params.epsilon / 5.0
+}
+
+/// Whether two modes are one: closer than ε (positions of rigid bodies under
+/// [`ModeDistance::Position`], states otherwise), by the problem's equivalence.
+pub(crate) fn equivalent<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
+    let eps = problem.params.epsilon;
+    let kind = problem.params.equivalence;
+    let by_position = problem.params.mode_distance == ModeDistance::Position;
+    match (&a.dense_positions, &b.dense_positions) {
+        (Some(pa), Some(pb)) if by_position => point_hausdorff(pa, pb, kind, eps) < eps,
+        _ => hausdorff(&problem.space, &a.dense, &b.dense, kind, eps) < eps,
+    }
+}
+
 impl<S: StateSpace> ModeDatabase<S> {
     /// An empty database for `problem` (paths are densified at ε / 5 for comparisons).
     pub fn new(problem: &Problem<S>) -> Self {
         Self {
             modes: Vec::new(),
             next_id: 0,
-            step: problem.params.epsilon / 5.0,
+            step: comparison_step(problem),
             merges: 0,
         }
     }
@@ -122,18 +139,10 @@ impl<S: StateSpace> ModeDatabase<S> {
         mode: &Mode<S>,
         skip: Option<usize>,
     ) -> Option<usize> {
-        let eps = problem.params.epsilon;
-        let kind = problem.params.equivalence;
-        let by_position = problem.params.mode_distance == ModeDistance::Position;
-        self.modes.iter().enumerate().position(|(j, other)| {
-            if Some(j) == skip {
-                return false;
-            }
-            match (&mode.dense_positions, &other.dense_positions) {
-                (Some(a), Some(b)) if by_position => point_hausdorff(a, b, kind, eps) < eps,
-                _ => hausdorff(&problem.space, &mode.dense, &other.dense, kind, eps) < eps,
-            }
-        })
+        self.modes
+            .iter()
+            .enumerate()
+            .position(|(j, other)| Some(j) != skip && equivalent(problem, mode, other))
     }
 
     /// The stored paths, cheapest first.

@@ -1,16 +1,20 @@
 //! The mode database, path equivalence, and the estimator loop.
 
+mod compress;
 mod database;
 mod estimator;
 mod hausdorff;
 mod mode;
 mod mode_set;
+mod path_check;
 mod termination;
 
+pub use compress::{CompressOptions, Compression, InvalidPath, compress};
 pub use database::ModeDatabase;
 pub use estimator::Estimator;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
 pub(crate) use hausdorff::{point_hausdorff, positions};
 pub use mode::Mode;
+pub use path_check::check_recorded_path;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
 pub use termination::Termination;

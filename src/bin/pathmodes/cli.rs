@@ -18,6 +18,10 @@ pub struct Cli {
 pub enum Command {
     /// Estimate the modes of a problem file and print them.
     Run(RunArgs),
+    /// Write a result (`run --json` output) as an MCAP file.
+    Export(ExportArgs),
+    /// Compress a database of recorded paths into its modes.
+    Compress(CompressArgs),
     /// Benchmarks.
     Bench {
         /// Which benchmark.
@@ -44,6 +48,36 @@ pub struct RunArgs {
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Write the result as MCAP to this file (channels: see the README's "MCAP export").
+    #[arg(long)]
+    pub mcap: Option<PathBuf>,
+}
+
+/// `pathmodes export`.
+#[derive(Debug, clap::Args)]
+pub struct ExportArgs {
+    /// A result file written by `pathmodes run --json`.
+    pub result: PathBuf,
+    /// The MCAP file to write.
+    #[arg(long)]
+    pub mcap: PathBuf,
+}
+
+/// `pathmodes compress`.
+#[derive(Debug, clap::Args)]
+pub struct CompressArgs {
+    /// The path database: JSON lines (`{"states": [[...], ...]}` per line) or an MCAP file
+    /// written by `pathmodes`.
+    pub input: PathBuf,
+    /// The problem file the paths belong to (TOML).
+    #[arg(long)]
+    pub problem: PathBuf,
+    /// Write the modes, the membership of every path and the compression ratio as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write the modes as MCAP.
+    #[arg(long)]
+    pub mcap: Option<PathBuf>,
 }
 
 /// `pathmodes bench ...`.
@@ -92,6 +126,33 @@ mod tests {
         assert_eq!(args.seed, Some(7));
         assert_eq!(args.time_limit, Some(2.5));
         assert_eq!(args.json.unwrap(), PathBuf::from("o.json"));
+    }
+
+    #[test]
+    fn parses_export_and_compress() {
+        let cli = Cli::try_parse_from(["pathmodes", "export", "r.json", "--mcap", "r.mcap"])
+            .unwrap();
+        let Some(Command::Export(args)) = cli.command else {
+            panic!("expected export")
+        };
+        assert_eq!(args.mcap, PathBuf::from("r.mcap"));
+        let cli = Cli::try_parse_from([
+            "pathmodes",
+            "compress",
+            "db.jsonl",
+            "--problem",
+            "w.toml",
+            "--json",
+            "c.json",
+        ])
+        .unwrap();
+        let Some(Command::Compress(args)) = cli.command else {
+            panic!("expected compress")
+        };
+        assert_eq!(args.problem, PathBuf::from("w.toml"));
+        assert!(args.mcap.is_none());
+        assert!(Cli::try_parse_from(["pathmodes", "compress", "db.jsonl"]).is_err());
+        assert!(Cli::try_parse_from(["pathmodes", "export", "r.json"]).is_err());
     }
 
     #[test]

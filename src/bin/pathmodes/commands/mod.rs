@@ -1,6 +1,8 @@
 //! One file per subcommand.
 
 mod bench_paper;
+mod compress;
+mod export;
 mod report;
 mod run;
 
@@ -11,6 +13,8 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         None => run::demo(),
         Some(Command::Run(args)) => run::run(args),
+        Some(Command::Export(args)) => export::export(args),
+        Some(Command::Compress(args)) => compress::compress(args),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
         }) => bench_paper::bench_paper(args),

@@ -3,6 +3,7 @@
 use super::report::print_mode_table;
 use crate::cli::RunArgs;
 use anyhow::Context;
+use pathmodes::io::mcap::write_mcap;
 use pathmodes::io::{load_problem, parse_problem, write_atomic};
 use pathmodes::{Estimator, ModeSet, with_problem};
 
@@ -29,6 +30,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     if let Some(out) = args.json {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
         write_atomic(&out, text.as_bytes())?;
+    }
+    if let Some(out) = args.mcap {
+        write_mcap(&set, &out)?;
     }
     Ok(())
 }
