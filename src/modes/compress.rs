@@ -328,3 +328,56 @@ impl Compression {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problem::{Path, PlannerParams};
+    use crate::space::Plane;
+    use crate::validity::{Circle, PlaneObstacles};
+
+    /// Leaves paths as they are, so that the order of merges is known.
+    struct Keep;
+    impl PathOptimizer<Plane> for Keep {
+        fn iterate(&self, _: &Problem<Plane>, path: &[[f64; 2]], _: u64) -> Path<Plane> {
+            path.to_vec()
+        }
+    }
+
+    fn above(y: f64) -> RecordedPath {
+        RecordedPath {
+            source: String::new(),
+            line: None,
+            states: Ok(vec![vec![1.0, 5.0], vec![5.0, y], vec![9.0, 5.0]]),
+        }
+    }
+
+    #[test]
+    fn members_of_a_mode_that_loses_a_merge_go_to_the_winner() {
+        let world = PlaneObstacles {
+            circles: vec![Circle {
+                center: [5.0, 5.0],
+                radius: 1.0,
+            }],
+            ..Default::default()
+        };
+        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+        let p = Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], PlannerParams::default())
+            .unwrap();
+        let options = CompressOptions {
+            first_batch: 1,
+            max_batch: 1,
+            ..Default::default()
+        };
+        // 0 founds the mode; 1 joins it (within ε, not cheaper); 2 is within ε but
+        // cheaper, so it is optimized and wins the merge; 3 joins the winner.
+        let paths = [above(7.6), above(7.62), above(7.45), above(7.5)];
+        let c = compress(&p, &Keep, &paths, &options);
+        assert_eq!(c.modes.len(), 1);
+        assert_eq!(c.membership, vec![Some(0); 4]);
+        assert_eq!((c.joined_early, c.optimized, c.merges), (2, 2, 1));
+        let top = c.modes[0].states.iter().map(|s| s[1]).fold(0.0, f64::max);
+        assert_eq!(top, 7.45, "the cheapest path represents the mode");
+        assert_eq!(c.members, vec![4]);
+    }
+}

@@ -7,6 +7,7 @@ mod hausdorff;
 mod mode;
 mod mode_set;
 mod path_check;
+mod synthetic;
 mod termination;
 
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
@@ -17,4 +18,5 @@ pub(crate) use hausdorff::{point_hausdorff, positions};
 pub use mode::Mode;
 pub use path_check::check_recorded_path;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
+pub use synthetic::{PerturbOptions, perturbed_paths};
 pub use termination::Termination;
