@@ -42,12 +42,19 @@ fn assert_sources_recovered(found: usize, sources: &[usize], c: &Compression) {
     for (i, (&source, member)) in sources.iter().zip(&c.membership).enumerate() {
         let member = member.unwrap_or_else(|| panic!("path {i} has no mode"));
         let previous = *image.entry(source).or_insert(member);
-        assert_eq!(previous, member, "path {i} from mode {source} went elsewhere");
+        assert_eq!(
+            previous, member,
+            "path {i} from mode {source} went elsewhere"
+        );
     }
     let mut targets: Vec<usize> = image.values().copied().collect();
     targets.sort_unstable();
     targets.dedup();
-    assert_eq!(targets.len(), found, "two source modes went to one mode: {image:?}");
+    assert_eq!(
+        targets.len(),
+        found,
+        "two source modes went to one mode: {image:?}"
+    );
     assert_eq!(c.members.iter().sum::<usize>(), sources.len());
     assert!((c.compression_ratio - sources.len() as f64 / found as f64).abs() < 1e-12);
 }
@@ -72,7 +79,12 @@ fn the_result_does_not_depend_on_the_number_of_threads() {
     let pathmodes::io::AnyProblem::Plane(p) = &loaded.problem else {
         panic!("a plane problem")
     };
-    let modes: Vec<_> = Estimator::new(p).run().modes.into_iter().map(|m| m.path).collect();
+    let modes: Vec<_> = Estimator::new(p)
+        .run()
+        .modes
+        .into_iter()
+        .map(|m| m.path)
+        .collect();
     let options = PerturbOptions {
         count: 300,
         states: 80,
@@ -100,7 +112,8 @@ fn the_result_does_not_depend_on_the_number_of_threads() {
             .num_threads(threads)
             .build()
             .unwrap();
-        let mut c = pool.install(|| compress(p, &Simplifier::default(), &records, &compress_options));
+        let mut c =
+            pool.install(|| compress(p, &Simplifier::default(), &records, &compress_options));
         c.time_s = 0.0;
         c
     };
@@ -122,10 +135,10 @@ fn invalid_paths_are_reported_with_their_lines_and_counted() {
     let input = dir.join("paths.jsonl");
     let lines = [
         r#"{"states": [[0.5, 5.0], [2.0, 8.5], [8.0, 8.5], [9.5, 5.0]]}"#, // above: valid
-        r#"{"states": [[0.5, 5.0], [9.5, 5.0], [9.5, 5.0]]"#,               // not JSON
-        r#"{"states": [[0.5, 5.0], [5.0, 6.5], [9.5, 5.0]]}"#,              // through a disc
+        r#"{"states": [[0.5, 5.0], [9.5, 5.0], [9.5, 5.0]]"#,              // not JSON
+        r#"{"states": [[0.5, 5.0], [5.0, 6.5], [9.5, 5.0]]}"#,             // through a disc
         r#"{"states": [[1.5, 5.0], [2.0, 8.5], [8.0, 8.5], [9.5, 5.0]]}"#, // wrong start
-        r#"{"states": [[0.5, 5.0, 1.0], [9.5, 5.0, 1.0]]}"#,                // 3 coordinates
+        r#"{"states": [[0.5, 5.0, 1.0], [9.5, 5.0, 1.0]]}"#,               // 3 coordinates
         "",
         r#"{"states": [[0.5, 5.0], [2.0, 1.5], [8.0, 1.5], [9.5, 5.0]]}"#, // below: valid
         r#"{"states": [[0.5, 5.0], [2.0, 8.0], [8.0, 8.0], [9.5, 5.0]]}"#, // above: valid
@@ -146,7 +159,8 @@ fn invalid_paths_are_reported_with_their_lines_and_counted() {
             "line {line}: {stderr}"
         );
     }
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(v["paths"], 7, "the blank line is not a path");
     assert_eq!(v["valid"], 3);
     assert_eq!(v["invalid_count"], 4);
@@ -160,11 +174,21 @@ fn invalid_paths_are_reported_with_their_lines_and_counted() {
     assert_eq!(v["modes"].as_array().unwrap().len(), 2);
     assert_eq!(v["compression_ratio"], 1.5);
     let invalid = v["invalid"].as_array().unwrap();
-    let lines_reported: Vec<u64> = invalid.iter().map(|i| i["line"].as_u64().unwrap()).collect();
+    let lines_reported: Vec<u64> = invalid
+        .iter()
+        .map(|i| i["line"].as_u64().unwrap())
+        .collect();
     assert_eq!(lines_reported, [2, 3, 4, 5]);
-    let reasons: Vec<&str> = invalid.iter().map(|i| i["reason"].as_str().unwrap()).collect();
+    let reasons: Vec<&str> = invalid
+        .iter()
+        .map(|i| i["reason"].as_str().unwrap())
+        .collect();
     assert!(reasons[0].contains("not a path record"), "{}", reasons[0]);
-    assert!(reasons[1].contains("collides") || reasons[1].contains("collision"), "{}", reasons[1]);
+    assert!(
+        reasons[1].contains("collides") || reasons[1].contains("collision"),
+        "{}",
+        reasons[1]
+    );
     assert!(reasons[2].contains("start"), "{}", reasons[2]);
     assert!(reasons[3].contains("coordinates"), "{}", reasons[3]);
 }

@@ -9,8 +9,8 @@ mod scene;
 
 pub(crate) use atomic::read_text;
 pub use atomic::write_atomic;
-pub use path_database::{RecordedPath, read_path_database};
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
+pub use path_database::{RecordedPath, read_path_database};
 pub use problem_file::{
     AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,
     WorldSpec, load_problem, parse_problem,

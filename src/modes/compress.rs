@@ -165,7 +165,16 @@ pub fn compress<S: StateSpace>(
         let converged: Vec<&Mode<S>> = modes.iter().filter(|m| m.converged).collect();
         let outcomes: Vec<Outcome<S>> = (begin..end)
             .into_par_iter()
-            .map(|index| process(problem, optimizer, &paths[index], index, &converged, options))
+            .map(|index| {
+                process(
+                    problem,
+                    optimizer,
+                    &paths[index],
+                    index,
+                    &converged,
+                    options,
+                )
+            })
             .collect();
         for (index, outcome) in (begin..end).zip(outcomes) {
             match outcome {
@@ -182,7 +191,10 @@ pub fn compress<S: StateSpace>(
                 Outcome::Optimized(candidate) => {
                     optimized += 1;
                     let id = candidate.id;
-                    match modes.iter().position(|m| equivalent(problem, &candidate, m)) {
+                    match modes
+                        .iter()
+                        .position(|m| equivalent(problem, &candidate, m))
+                    {
                         Some(j) => {
                             merges += 1;
                             if candidate.cost < modes[j].cost {
@@ -231,7 +243,10 @@ pub fn compress<S: StateSpace>(
         } else {
             valid as f64 / modes.len() as f64
         },
-        modes: modes.iter().map(|m| record(problem, m, draw_step)).collect(),
+        modes: modes
+            .iter()
+            .map(|m| record(problem, m, draw_step))
+            .collect(),
         membership,
         members,
         invalid,
@@ -268,8 +283,8 @@ fn process<S: StateSpace>(
     }
     let mut mode = Mode::new(problem, id, path, step);
     mode.iterations = probes;
-    let by_state = problem.params.mode_distance == ModeDistance::State
-        || mode.dense_positions.is_none();
+    let by_state =
+        problem.params.mode_distance == ModeDistance::State || mode.dense_positions.is_none();
     for other in converged {
         if mode.cost < other.cost - problem.params.epsilon_e {
             continue; // a better representative: optimize it and let the merge decide
@@ -284,7 +299,11 @@ fn process<S: StateSpace>(
     }
     let (eps_e, n_e) = (problem.params.epsilon_e, problem.params.n_e);
     while !mode.converged && mode.iterations < options.max_iterations {
-        let next = optimizer.iterate(problem, &mode.path, iteration_seed(seed, id, mode.iterations));
+        let next = optimizer.iterate(
+            problem,
+            &mode.path,
+            iteration_seed(seed, id, mode.iterations),
+        );
         mode.update(problem, next, step, eps_e, n_e);
     }
     Outcome::Optimized(mode)
@@ -362,8 +381,15 @@ mod tests {
             ..Default::default()
         };
         let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        let p = Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], PlannerParams::default())
-            .unwrap();
+        let p = Problem::new(
+            "disc",
+            plane,
+            world,
+            [1.0, 5.0],
+            [9.0, 5.0],
+            PlannerParams::default(),
+        )
+        .unwrap();
         let options = CompressOptions {
             first_batch: 1,
             max_batch: 1,

@@ -16,7 +16,7 @@ pub use estimator::Estimator;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
 pub(crate) use hausdorff::{point_hausdorff, positions};
 pub use mode::Mode;
-pub use path_check::check_recorded_path;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
+pub use path_check::check_recorded_path;
 pub use synthetic::{PerturbOptions, perturbed_paths};
 pub use termination::Termination;

@@ -58,8 +58,18 @@ pub fn perturbed_paths<S: StateSpace>(
                     return (k, path);
                 }
             }
-            let fallback = if problem.check_path(base) { base } else { &modes[k] };
-            (k, fallback.iter().map(|s| problem.space.coordinates(s)).collect())
+            let fallback = if problem.check_path(base) {
+                base
+            } else {
+                &modes[k]
+            };
+            (
+                k,
+                fallback
+                    .iter()
+                    .map(|s| problem.space.coordinates(s))
+                    .collect(),
+            )
         })
         .collect()
 }
@@ -151,8 +161,15 @@ mod tests {
             ..Default::default()
         };
         let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        let p = Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], PlannerParams::default())
-            .unwrap();
+        let p = Problem::new(
+            "disc",
+            plane,
+            world,
+            [1.0, 5.0],
+            [9.0, 5.0],
+            PlannerParams::default(),
+        )
+        .unwrap();
         let modes = vec![
             vec![[1.0, 5.0], [5.0, 7.0], [9.0, 5.0]],
             vec![[1.0, 5.0], [5.0, 3.0], [9.0, 5.0]],

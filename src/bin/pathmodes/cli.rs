@@ -130,8 +130,8 @@ mod tests {
 
     #[test]
     fn parses_export_and_compress() {
-        let cli = Cli::try_parse_from(["pathmodes", "export", "r.json", "--mcap", "r.mcap"])
-            .unwrap();
+        let cli =
+            Cli::try_parse_from(["pathmodes", "export", "r.json", "--mcap", "r.mcap"]).unwrap();
         let Some(Command::Export(args)) = cli.command else {
             panic!("expected export")
         };

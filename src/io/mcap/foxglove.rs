@@ -268,7 +268,12 @@ fn pose(description: &str) -> Value {
         "position": vector3("foxglove.Vector3", "Position"),
         "orientation": object("foxglove.Quaternion", "Orientation", q, &["x", "y", "z", "w"])
     });
-    object("foxglove.Pose", description, p, &["position", "orientation"])
+    object(
+        "foxglove.Pose",
+        description,
+        p,
+        &["position", "orientation"],
+    )
 }
 
 fn solid(title: &str, description: &str) -> Value {

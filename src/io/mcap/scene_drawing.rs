@@ -206,11 +206,15 @@ fn obstacles(scene: &Scene) -> Vec<SceneEntity> {
 }
 
 fn shape_entity(i: usize, placed: &PlacedShape) -> SceneEntity {
-    let name = placed.name.clone().unwrap_or_else(|| format!("obstacle {i}"));
+    let name = placed
+        .name
+        .clone()
+        .unwrap_or_else(|| format!("obstacle {i}"));
     let mut e = entity(format!("shape_{i}"));
     e.metadata.push(meta("name", &name));
     let Ok((pose, _)) = placed.pose.resolve(&name) else {
-        e.metadata.push(meta("not drawn", "its pose does not resolve"));
+        e.metadata
+            .push(meta("not drawn", "its pose does not resolve"));
         return e;
     };
     let along_z = |dz: f64| {
@@ -330,7 +334,14 @@ mod tests {
 
     #[test]
     fn an_l_shaped_polygon_is_covered_by_its_triangles() {
-        let l = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
+        let l = [
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ];
         for polygon in [l.to_vec(), l.iter().rev().copied().collect()] {
             let triangles = triangulate(&polygon);
             assert_eq!(triangles.len(), polygon.len() - 2);

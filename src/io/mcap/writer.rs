@@ -3,9 +3,9 @@
 use super::foxglove::{SCHEMA_SCENE_UPDATE, scene_update_schema};
 use super::scene_drawing::scene_update;
 use super::schemas::{
-    JointStateMessage, METADATA_NAME, ModeMessage, ProblemMessage, SCHEMA_JOINT_STATE,
-    SCHEMA_MODE, SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time,
-    joint_state_schema, joint_states_topic, mode_schema, problem_schema,
+    JointStateMessage, METADATA_NAME, ModeMessage, ProblemMessage, SCHEMA_JOINT_STATE, SCHEMA_MODE,
+    SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, joint_state_schema,
+    joint_states_topic, mode_schema, problem_schema,
 };
 use crate::error::{Error, Result};
 use crate::io::write_atomic;
@@ -70,7 +70,9 @@ fn mcap_bytes(set: &ModeSet) -> std::result::Result<Vec<u8>, String> {
     let mut w: Writer<Cursor<Vec<u8>>> = options.create(Cursor::new(Vec::new())).map_err(e)?;
     let no_meta = BTreeMap::new();
     let channel = |w: &mut Writer<_>, topic: &str, schema: &str, data: &serde_json::Value| {
-        let schema_id = w.add_schema(schema, "jsonschema", &json(data)?).map_err(e)?;
+        let schema_id = w
+            .add_schema(schema, "jsonschema", &json(data)?)
+            .map_err(e)?;
         w.add_channel(schema_id, topic, "json", &no_meta).map_err(e)
     };
     let problem_channel = channel(&mut w, TOPIC_PROBLEM, SCHEMA_PROBLEM, &problem_schema())?;
