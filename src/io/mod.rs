@@ -1,13 +1,16 @@
 //! Reading problem files and writing results.
 
 mod atomic;
+pub mod mcap;
 mod moveit_scene;
+mod path_database;
 mod problem_file;
 mod scene;
 
 pub(crate) use atomic::read_text;
 pub use atomic::{AtomicFile, write_atomic};
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
+pub use path_database::{RecordedPath, read_path_database};
 pub use problem_file::{
     AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,
     WorldSpec, load_problem, parse_problem,

@@ -23,6 +23,10 @@ pub enum Command {
     Run(RunArgs),
     /// Check a run's modes against the taut-path ground truth of its plane problem.
     Verify(VerifyArgs),
+    /// Write a result (`run --json` output) as an MCAP file.
+    Export(ExportArgs),
+    /// Compress a database of recorded paths into its modes.
+    Compress(CompressArgs),
     /// Benchmarks.
     Bench {
         /// Which benchmark.
@@ -49,6 +53,36 @@ pub struct RunArgs {
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Write the result as MCAP to this file (channels: see the README's "MCAP export").
+    #[arg(long)]
+    pub mcap: Option<PathBuf>,
+}
+
+/// `pathmodes export`.
+#[derive(Debug, clap::Args)]
+pub struct ExportArgs {
+    /// A result file written by `pathmodes run --json`.
+    pub result: PathBuf,
+    /// The MCAP file to write.
+    #[arg(long)]
+    pub mcap: PathBuf,
+}
+
+/// `pathmodes compress`.
+#[derive(Debug, clap::Args)]
+pub struct CompressArgs {
+    /// The path database: JSON lines (`{"states": [[...], ...]}` per line) or an MCAP file
+    /// written by `pathmodes`.
+    pub input: PathBuf,
+    /// The problem file the paths belong to (TOML).
+    #[arg(long)]
+    pub problem: PathBuf,
+    /// Write the modes, the membership of every path and the compression ratio as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write the modes as MCAP.
+    #[arg(long)]
+    pub mcap: Option<PathBuf>,
 }
 
 /// `pathmodes verify`.
@@ -113,6 +147,33 @@ mod tests {
     }
 
     #[test]
+    fn parses_export_and_compress() {
+        let cli =
+            Cli::try_parse_from(["pathmodes", "export", "r.json", "--mcap", "r.mcap"]).unwrap();
+        let Some(Command::Export(args)) = cli.command else {
+            panic!("expected export")
+        };
+        assert_eq!(args.mcap, PathBuf::from("r.mcap"));
+        let cli = Cli::try_parse_from([
+            "pathmodes",
+            "compress",
+            "db.jsonl",
+            "--problem",
+            "w.toml",
+            "--json",
+            "c.json",
+        ])
+        .unwrap();
+        let Some(Command::Compress(args)) = cli.command else {
+            panic!("expected compress")
+        };
+        assert_eq!(args.problem, PathBuf::from("w.toml"));
+        assert!(args.mcap.is_none());
+        assert!(Cli::try_parse_from(["pathmodes", "compress", "db.jsonl"]).is_err());
+        assert!(Cli::try_parse_from(["pathmodes", "export", "r.json"]).is_err());
+    }
+
+    #[test]
     fn parses_bench_paper_default_runs() {
         let cli = Cli::try_parse_from(["pathmodes", "bench", "paper"]).unwrap();
         let Some(Command::Bench {
@@ -154,7 +215,11 @@ mod tests {
         ] {
             assert!(Cli::try_parse_from(args).unwrap().quiet, "{args:?}");
         }
-        assert!(!Cli::try_parse_from(["pathmodes", "run", "w.toml"]).unwrap().quiet);
+        assert!(
+            !Cli::try_parse_from(["pathmodes", "run", "w.toml"])
+                .unwrap()
+                .quiet
+        );
     }
 
     #[test]

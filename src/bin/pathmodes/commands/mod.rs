@@ -1,6 +1,8 @@
 //! One file per subcommand.
 
 mod bench_paper;
+mod compress;
+mod export;
 mod report;
 mod run;
 mod verify;
@@ -14,6 +16,8 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         None => run::demo(quiet),
         Some(Command::Run(args)) => run::run(args, quiet),
         Some(Command::Verify(args)) => verify::verify(args),
+        Some(Command::Export(args)) => export::export(args),
+        Some(Command::Compress(args)) => compress::compress(args),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
         }) => bench_paper::bench_paper(args, quiet),

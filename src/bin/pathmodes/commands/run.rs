@@ -5,6 +5,7 @@ use crate::cli::RunArgs;
 use crate::interrupt;
 use crate::progress::Bars;
 use anyhow::Context;
+use pathmodes::io::mcap::write_mcap;
 use pathmodes::io::{AnyProblem, load_problem, parse_problem, write_atomic};
 use pathmodes::{Estimator, ModeSet, Termination, with_problem};
 use std::sync::Arc;
@@ -42,7 +43,14 @@ pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
         write_atomic(out, text.as_bytes())?;
     }
-    outcome(&set, loaded.problem.params().max_failures, args.json.as_deref())
+    if let Some(out) = &args.mcap {
+        write_mcap(&set, out)?;
+    }
+    outcome(
+        &set,
+        loaded.problem.params().max_failures,
+        args.json.as_deref(),
+    )
 }
 
 /// Run the estimator on any problem, stopping when `interrupt` is raised, with progress
