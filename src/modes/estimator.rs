@@ -84,11 +84,14 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             if roadmap_done && !swept {
                 swept = true;
                 if params.final_sweep {
-                    // One proposal costs an optimizer iteration; on a big roadmap the whole
-                    // sweep takes long, so the stop conditions are polled between proposals.
-                    let stopped = roadmap.sweep(problem).into_iter().find_map(|path| {
+                    // Each vertex costs two A* searches and an optimizer iteration; on a
+                    // big roadmap the whole sweep takes long, so the stop conditions are
+                    // polled between vertices.
+                    let stopped = (0..roadmap.stats().vertices).find_map(|v| {
                         let stop = self.stop_condition(started, iterations);
-                        if stop.is_none() {
+                        if stop.is_none()
+                            && let Some(path) = roadmap.sweep_through(problem, v)
+                        {
                             database.propose(problem, &*self.optimizer, path);
                         }
                         stop

@@ -305,12 +305,21 @@ impl<S: StateSpace> SparseRoadmap<S> {
     /// function of the final roadmap rather than of the order in which edges arrived, so
     /// that every class realized through some vertex is proposed in every run.
     pub fn sweep(&mut self, problem: &Problem<S>) -> Vec<Path<S>> {
-        let mut proposals = Vec::new();
-        let vertices: Vec<NodeIndex> = self.graph.node_indices().collect();
-        for v in vertices {
-            self.propose(problem, v, &mut proposals);
+        (0..self.graph.node_count())
+            .filter_map(|v| self.sweep_through(problem, v))
+            .collect()
+    }
+
+    /// One step of [`SparseRoadmap::sweep`]: the proposal through vertex number `vertex`
+    /// (in `0..stats().vertices`), if it is connected and new. The estimator sweeps one
+    /// vertex at a time so that it can stop in between.
+    pub fn sweep_through(&mut self, problem: &Problem<S>, vertex: usize) -> Option<Path<S>> {
+        if vertex >= self.graph.node_count() {
+            return None;
         }
-        proposals
+        let mut proposals = Vec::new();
+        self.propose(problem, NodeIndex::new(vertex), &mut proposals);
+        proposals.pop()
     }
 
     /// Propose start → `via` → goal when `via` is connected to both.

@@ -27,7 +27,7 @@ impl Bars {
             ProgressBar::hidden()
         };
         let style = ProgressStyle::with_template(
-            "{spinner} {prefix} [{elapsed_precise}] {bar:24} {pos}/{len} {msg}",
+            "{spinner} {prefix} {elapsed} [{bar:20}] {pos}/{len} {wide_msg}",
         )
         .unwrap_or_else(|_| ProgressStyle::default_bar());
         bar.set_style(style.progress_chars("=> "));
@@ -95,7 +95,7 @@ pub fn estimator_message(p: &pathmodes::modes::Progress) -> String {
         "failures toward M"
     };
     format!(
-        "{phase} · roadmap {} vertices · {} modes ({} converged)",
+        "{phase} · {} vertices · {} modes ({} converged)",
         p.vertices, p.modes, p.converged_modes
     )
 }
@@ -121,7 +121,7 @@ mod tests {
     fn the_message_tells_roadmap_modes_and_phase() {
         let m = estimator_message(&snapshot(7));
         assert!(m.contains("failures toward M"), "{m}");
-        assert!(m.contains("42 vertices"), "{m}");
+        assert!(m.contains("· 42 vertices ·"), "{m}");
         assert!(m.contains("3 modes (1 converged)"), "{m}");
         assert!(estimator_message(&snapshot(100)).contains("roadmap converged"));
     }
