@@ -90,3 +90,34 @@ fn the_quality_rule_adds_edges_when_stretch_is_on() {
     assert!(some > 0, "the quality rule never fired");
     assert!(stretched.edges > stretched.vertices, "{stretched:?}");
 }
+
+#[test]
+fn a_walled_off_goal_ends_after_m_failures_with_no_modes() {
+    use pathmodes::space::Plane;
+    use pathmodes::validity::{PlaneObstacles, Polygon};
+    // Three walls and the right edge of the plane close the goal in.
+    let wall = |x0: f64, y0: f64, x1: f64, y1: f64| {
+        Polygon::new(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]).unwrap()
+    };
+    let world = PlaneObstacles {
+        polygons: vec![
+            wall(7.0, 3.0, 10.0, 3.5),
+            wall(7.0, 6.5, 10.0, 7.0),
+            wall(7.0, 3.0, 7.5, 7.0),
+        ],
+        ..Default::default()
+    };
+    let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+    let params = pathmodes::PlannerParams {
+        max_failures: 300,
+        time_limit: Some(30.0),
+        ..Default::default()
+    };
+    let p = pathmodes::Problem::new("walled", plane, world, [1.0, 5.0], [9.0, 5.0], params)
+        .unwrap();
+    let e = Estimator::new(&p).run();
+    assert_eq!(e.termination, Termination::Converged, "not the time limit");
+    assert!(e.modes.is_empty());
+    assert!(e.time_s < 5.0, "{} s", e.time_s);
+    assert!(e.roadmap.vertices > 2, "both sides were explored");
+}

@@ -1,12 +1,14 @@
 //! Reading problem files and writing results.
 
 mod atomic;
+mod json;
 mod moveit_scene;
 mod problem_file;
 mod scene;
 
 pub(crate) use atomic::read_text;
 pub use atomic::{AtomicFile, write_atomic};
+pub use json::{load_json, parse_json};
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use problem_file::{
     AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,
