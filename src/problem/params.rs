@@ -63,6 +63,13 @@ pub struct PlannerParams {
     pub perturb_fraction: f64,
 }
 
+/// The finest motion-check resolution allowed, as a fraction of the space's extent.
+pub const MIN_RESOLUTION: f64 = 1e-5;
+
+/// The smallest ε allowed, as a fraction of the space's extent: paths are densified at
+/// ε / 5 to be compared, so a smaller one would make each path millions of points long.
+pub const MIN_EPSILON_FRACTION: f64 = 1e-5;
+
 /// What two paths of a rigid body are compared by (see [`PlannerParams::mode_distance`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -136,6 +143,16 @@ impl PlannerParams {
                     message: format!("planner.{name} must be a finite number ≥ 0, got {v}"),
                 });
             }
+        }
+        // Finer checks would make one motion check (which cannot be interrupted) take
+        // seconds: a segment across the space is checked at 1 / resolution states.
+        if self.resolution < MIN_RESOLUTION {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "planner.resolution must be at least {MIN_RESOLUTION} (a fraction of the space's extent), got {}",
+                    self.resolution
+                ),
+            });
         }
         if self.stretch > 0.0 && self.stretch <= 1.0 {
             return Err(Error::InvalidProblem {

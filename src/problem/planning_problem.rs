@@ -70,6 +70,25 @@ impl<S: StateSpace> Problem<S> {
     }
 
     fn check_query(&self) -> Result<()> {
+        let extent = self.space.maximum_extent();
+        if !(extent.is_finite() && extent > 0.0) {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "the {} space's extent is {extent}: its bounds are too large",
+                    self.space.kind()
+                ),
+            });
+        }
+        let min_epsilon = super::params::MIN_EPSILON_FRACTION * extent;
+        if self.params.epsilon < min_epsilon {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "planner.epsilon must be at least {min_epsilon} ({} × the space's extent {extent}), got {}",
+                    super::params::MIN_EPSILON_FRACTION,
+                    self.params.epsilon
+                ),
+            });
+        }
         for (what, s) in [("start", &self.start), ("goal", &self.goal)] {
             let coordinates = self.space.coordinates(s);
             if !self.space.satisfies_bounds(s) {
@@ -87,10 +106,10 @@ impl<S: StateSpace> Problem<S> {
                 });
             }
         }
-        if self.space.distance(&self.start, &self.goal) <= 1e-12 * self.space.maximum_extent() {
+        if self.space.distance(&self.start, &self.goal) <= 1e-12 * extent {
             return Err(Error::InvalidProblem {
                 message: format!(
-                    "start equals goal ({:?})",
+                    "start equals goal ({:?}; closer than 1e-12 × the space's extent {extent})",
                     self.space.coordinates(&self.start)
                 ),
             });
