@@ -343,7 +343,10 @@ fn every_bad_input_gets_its_message_and_exit_code() {
             ));
         }
         if (c.code == 3 || c.code == 4) && !stderr.starts_with("Error: ") {
-            failures.push(format!("{}: errors are printed as `Error: ...`: {stderr}", c.name));
+            failures.push(format!(
+                "{}: errors are printed as `Error: ...`: {stderr}",
+                c.name
+            ));
         }
     }
     let _ = std::fs::remove_dir_all(&root);

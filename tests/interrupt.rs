@@ -105,7 +105,10 @@ fn ctrl_c_stops_a_run_within_200_ms_and_writes_the_modes_found_so_far() {
                 out.to_str().unwrap(),
             ]);
             std::thread::sleep(Duration::from_millis(1000));
-            assert!(child.try_wait().unwrap().is_none(), "{name} ended by itself");
+            assert!(
+                child.try_wait().unwrap().is_none(),
+                "{name} ended by itself"
+            );
             signal(&child, "INT");
             let (status, took) = wait_timed(&mut child, Duration::from_secs(10));
             let stderr = stderr_of(&mut child);
@@ -134,7 +137,14 @@ fn ctrl_c_stops_a_run_within_200_ms_and_writes_the_modes_found_so_far() {
 fn ctrl_c_stops_a_benchmark_and_writes_the_runs_completed() {
     let dir = scratch("bench");
     let out = dir.join("paper.json");
-    let mut child = spawn(&["bench", "paper", "--runs", "50", "--json", out.to_str().unwrap()]);
+    let mut child = spawn(&[
+        "bench",
+        "paper",
+        "--runs",
+        "50",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
     std::thread::sleep(Duration::from_millis(1500));
     signal(&child, "INT");
     let (status, took) = wait_timed(&mut child, Duration::from_secs(10));
@@ -145,7 +155,10 @@ fn ctrl_c_stops_a_benchmark_and_writes_the_runs_completed() {
     let v = json(&out);
     assert_eq!(v["termination"], "interrupted");
     let rows = v["rows"].as_array().unwrap();
-    assert!(rows.len() <= 1, "the first surface of four was not done: {v}");
+    assert!(
+        rows.len() <= 1,
+        "the first surface of four was not done: {v}"
+    );
     for r in rows {
         assert!(r["runs"].as_u64().unwrap() >= 1);
         assert!(r["runs"].as_u64().unwrap() < 50);

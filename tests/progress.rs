@@ -40,7 +40,10 @@ fn a_terminal_shows_the_bar_and_quiet_hides_it() {
     assert!(shown.contains(BAR), "{shown}");
     assert!(shown.contains("vertices"), "{shown}");
     assert!(shown.contains("modes ("), "{shown}");
-    assert!(shown.contains("plane-maze: 2 modes"), "the results follow: {shown}");
+    assert!(
+        shown.contains("plane-maze: 2 modes"),
+        "the results follow: {shown}"
+    );
     let Some(quiet) = on_a_terminal("run worlds/plane-maze.toml --quiet") else {
         return;
     };
@@ -58,5 +61,8 @@ fn no_bar_when_stderr_is_not_a_terminal() {
     assert!(o.status.success());
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(!stderr.contains(BAR), "{stderr}");
-    assert!(!stderr.contains('\u{1b}'), "no terminal escapes: {stderr:?}");
+    assert!(
+        !stderr.contains('\u{1b}'),
+        "no terminal escapes: {stderr:?}"
+    );
 }

@@ -113,8 +113,8 @@ fn a_walled_off_goal_ends_after_m_failures_with_no_modes() {
         time_limit: Some(30.0),
         ..Default::default()
     };
-    let p = pathmodes::Problem::new("walled", plane, world, [1.0, 5.0], [9.0, 5.0], params)
-        .unwrap();
+    let p =
+        pathmodes::Problem::new("walled", plane, world, [1.0, 5.0], [9.0, 5.0], params).unwrap();
     let e = Estimator::new(&p).run();
     assert_eq!(e.termination, Termination::Converged, "not the time limit");
     assert!(e.modes.is_empty());

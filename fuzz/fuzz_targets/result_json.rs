@@ -6,6 +6,9 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        let _ = pathmodes::io::parse_json::<pathmodes::ModeSet>(text, "fuzz-input/result.json".as_ref());
+        let _ = pathmodes::io::parse_json::<pathmodes::ModeSet>(
+            text,
+            "fuzz-input/result.json".as_ref(),
+        );
     }
 });

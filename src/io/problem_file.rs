@@ -428,11 +428,7 @@ fn obstacle_tables<T: serde::de::DeserializeOwned>(tables: &[toml::Table]) -> Re
         .collect()
 }
 
-fn build_rigid(
-    file: ProblemFile,
-    base: &Path,
-    warnings: &mut Vec<String>,
-) -> Result<AnyProblem> {
+fn build_rigid(file: ProblemFile, base: &Path, warnings: &mut Vec<String>) -> Result<AnyProblem> {
     let kind = file.space.kind.as_str();
     if file.robot.shapes.is_empty() {
         return Err(invalid(format!(
@@ -445,7 +441,10 @@ fn build_rigid(
     warnings.extend(body.notes().iter().map(|n| format!("robot.shapes: {n}")));
     warnings.extend(world.notes().iter().cloned());
     if kind == "se3" {
-        for (what, c) in [("query.start", &file.query.start), ("query.goal", &file.query.goal)] {
+        for (what, c) in [
+            ("query.start", &file.query.start),
+            ("query.goal", &file.query.goal),
+        ] {
             warnings.extend(quaternion_note(what, c));
         }
     }
@@ -473,7 +472,12 @@ fn rigid_obstacles(
     if let Some(scene) = &file.world.moveit_scene {
         let path = base.join(scene);
         let scene = crate::io::load_moveit_scene(&path)?;
-        warnings.extend(scene.notes.iter().map(|n| format!("{}: {n}", path.display())));
+        warnings.extend(
+            scene
+                .notes
+                .iter()
+                .map(|n| format!("{}: {n}", path.display())),
+        );
         obstacles.extend(scene.obstacles);
     }
     Ok(obstacles)
@@ -535,12 +539,10 @@ fn plane_world(tables: &[toml::Table], robot_radius: f64) -> Result<PlaneObstacl
             positive(&format!("obstacles[{i}].circle.radius"), c.radius)?;
             world.circles.push(c);
         } else if let Some(p) = &o.polygon {
-            polygons.push(
-                Polygon::new(p.clone()).map_err(|e| match e {
-                    Error::InvalidProblem { message } => invalid(format!("obstacles[{i}]: {message}")),
-                    other => other,
-                })?,
-            );
+            polygons.push(Polygon::new(p.clone()).map_err(|e| match e {
+                Error::InvalidProblem { message } => invalid(format!("obstacles[{i}]: {message}")),
+                other => other,
+            })?);
         } else {
             return Err(invalid(format!(
                 "obstacles[{i}]: a ball is a surface obstacle; the plane takes circle or polygon"

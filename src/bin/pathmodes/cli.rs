@@ -128,7 +128,11 @@ mod tests {
         ] {
             assert!(Cli::try_parse_from(args).unwrap().quiet, "{args:?}");
         }
-        assert!(!Cli::try_parse_from(["pathmodes", "run", "w.toml"]).unwrap().quiet);
+        assert!(
+            !Cli::try_parse_from(["pathmodes", "run", "w.toml"])
+                .unwrap()
+                .quiet
+        );
     }
 
     #[test]

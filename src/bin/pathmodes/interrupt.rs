@@ -22,12 +22,9 @@ pub fn install() -> Arc<AtomicBool> {
         for signal in [SIGINT, SIGTERM] {
             // The shutdown must be registered first: it fires only once the flag is set,
             // that is on the second signal.
-            let registered = signal_hook::flag::register_conditional_shutdown(
-                signal,
-                HARD_EXIT,
-                flag.clone(),
-            )
-            .and_then(|_| signal_hook::flag::register(signal, flag.clone()));
+            let registered =
+                signal_hook::flag::register_conditional_shutdown(signal, HARD_EXIT, flag.clone())
+                    .and_then(|_| signal_hook::flag::register(signal, flag.clone()));
             if let Err(e) = registered {
                 eprintln!("warning: Ctrl-C will end the process without saving results ({e})");
             }

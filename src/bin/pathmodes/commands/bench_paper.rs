@@ -196,7 +196,11 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
     print_table(&rows);
     let interrupted = interrupt::raised(&stop);
     let report = Report {
-        termination: if interrupted { "interrupted" } else { "completed" },
+        termination: if interrupted {
+            "interrupted"
+        } else {
+            "completed"
+        },
         rows,
     };
     if let Some(out) = &args.json {

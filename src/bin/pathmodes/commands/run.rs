@@ -41,7 +41,11 @@ pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
         write_atomic(out, text.as_bytes())?;
     }
-    outcome(&set, loaded.problem.params().max_failures, args.json.as_deref())
+    outcome(
+        &set,
+        loaded.problem.params().max_failures,
+        args.json.as_deref(),
+    )
 }
 
 /// Run the estimator on any problem, stopping when `interrupt` is raised, with progress
