@@ -190,6 +190,33 @@ fn a_time_limit_stops_a_slow_run_on_time() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+#[test]
+fn a_time_limit_bounds_every_benchmark_run() {
+    let dir = scratch("bench-limit");
+    let out = dir.join("paper.json");
+    let mut child = spawn(&[
+        "bench",
+        "paper",
+        "--runs",
+        "1",
+        "--time-limit",
+        "0.05",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
+    let (status, _) = wait_timed(&mut child, Duration::from_secs(20));
+    assert!(status.success(), "{}", stderr_of(&mut child));
+    let v = json(&out);
+    assert_eq!(v["termination"], "completed");
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 4);
+    for r in rows {
+        assert_eq!(r["converged_runs"], 0, "50 ms is too short to converge: {r}");
+        assert!(r["time_s"]["mean"].as_f64().unwrap() < 0.05 + 0.2, "{r}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// Whether `name` is the temporary file of an atomic write of `output` (`.NAME.PID.tmp`).
 fn is_temporary_of(name: &str, output: &str) -> bool {
     name.strip_prefix(&format!(".{output}."))

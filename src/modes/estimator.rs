@@ -10,6 +10,9 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
+/// What [`Estimator::with_progress`] calls once per iteration.
+type ProgressObserver<'a> = Box<dyn Fn(&Progress) + 'a>;
+
 /// Runs multi-mode estimation on a problem.
 ///
 /// ```
@@ -32,7 +35,7 @@ pub struct Estimator<'a, S: StateSpace> {
     problem: &'a Problem<S>,
     optimizer: Box<dyn PathOptimizer<S> + 'a>,
     interrupt: Option<Arc<AtomicBool>>,
-    progress: Option<Box<dyn Fn(&Progress) + 'a>>,
+    progress: Option<ProgressObserver<'a>>,
 }
 
 impl<'a, S: StateSpace + 'a> Estimator<'a, S> {

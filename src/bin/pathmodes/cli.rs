@@ -66,6 +66,9 @@ pub struct BenchPaperArgs {
     /// as in the paper).
     #[arg(long)]
     pub max_cost_ratio: Option<f64>,
+    /// Wall-clock limit of each run in seconds (overrides the files').
+    #[arg(long)]
+    pub time_limit: Option<f64>,
     /// Write the table as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,

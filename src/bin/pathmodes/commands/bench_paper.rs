@@ -148,6 +148,9 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
             let params = loaded.problem.params_mut();
             params.seed = u64::from(run) + 1;
             params.max_cost_ratio = args.max_cost_ratio;
+            if let Some(t) = args.time_limit {
+                params.time_limit = Some(t);
+            }
             params.validate()?;
             bars.start(format!("{} seed {}", paper.surface, run + 1));
             let set = estimate(&loaded.problem, &stop, &bars);
