@@ -211,7 +211,10 @@ fn a_time_limit_bounds_every_benchmark_run() {
     let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 4);
     for r in rows {
-        assert_eq!(r["converged_runs"], 0, "50 ms is too short to converge: {r}");
+        assert_eq!(
+            r["converged_runs"], 0,
+            "50 ms is too short to converge: {r}"
+        );
         assert!(r["time_s"]["mean"].as_f64().unwrap() < 0.05 + 0.2, "{r}");
     }
     let _ = std::fs::remove_dir_all(&dir);
