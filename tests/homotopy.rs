@@ -207,3 +207,22 @@ fn paper_surfaces_label_modes_apart() {
         }
     }
 }
+
+/// SE(2): the positions' H-signature tells the three windows apart; a body that does not
+/// contain its origin gets no label.
+#[test]
+fn se2_windows_get_three_labels() {
+    let loaded = world("se2-three-windows");
+    let through = |y: f64| vec![vec![1.0, 5.0, 0.0], vec![5.0, y, 0.3], vec![9.0, 5.0, 0.0]];
+    let labels: Vec<Option<String>> = [2.0, 5.0, 8.0].iter().map(|&y| label(&loaded.scene, &through(y))).collect();
+    assert!(labels.iter().all(Option::is_some), "{labels:?}");
+    assert!(labels[0] != labels[1] && labels[1] != labels[2] && labels[0] != labels[2], "{labels:?}");
+    // Turning the body on the way does not change the label.
+    let turned = vec![vec![1.0, 5.0, 0.0], vec![5.0, 2.0, 3.0], vec![7.0, 3.0, -2.0], vec![9.0, 5.0, 0.0]];
+    assert_eq!(label(&loaded.scene, &turned), labels[0]);
+    let mut offset = loaded.scene.clone();
+    for part in &mut offset.robot.shapes {
+        part.pose.xyz[0] += 2.0;
+    }
+    assert_eq!(label(&offset, &through(5.0)), None);
+}

@@ -3,6 +3,7 @@
 
 use super::cover::Cover;
 use super::h_signature::{h_signature, plane_word, polygon_interior_point};
+use super::se2::se2_points;
 use super::sphere::SphereCuts;
 use super::surface_word::{CutSystem, deck_label};
 use super::Word;
@@ -16,6 +17,7 @@ use crate::space::{Klein, Mobius, Torus};
 /// | space | label |
 /// |---|---|
 /// | plane | `h(…)`: the H-signature, one integer per obstacle (circles, then polygons) |
+/// | se2 | `h(…)` of the positions, one integer per obstacle that contains its centre |
 /// | sphere | reduced word in `c2, …, ck` (cuts from hole 1 to hole i); `1` with < 2 holes |
 /// | torus, Klein bottle | reduced word in `a`, `b`, `c2, …` (cuts through the holes) |
 /// | Möbius strip | reduced word in `a`, `b` (cut above / below hole 1), `c2, …` |
@@ -31,6 +33,14 @@ use crate::space::{Klein, Mobius, Torus};
 /// ```
 pub fn label(scene: &Scene, states: &[Vec<f64>]) -> Option<String> {
     let kind = scene.space.as_ref()?.kind.as_str();
+    if kind == "se2" {
+        let positions: Vec<[f64; 2]> = states
+            .iter()
+            .map(|s| (s.len() == 3 && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
+            .collect::<Option<_>>()?;
+        let points = se2_points(scene)?;
+        return (positions.len() >= 2).then(|| format_h(&h_signature(&points, &positions)));
+    }
     let two: Vec<[f64; 2]> = states
         .iter()
         .map(|s| (s.len() == 2 && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
@@ -41,9 +51,7 @@ pub fn label(scene: &Scene, states: &[Vec<f64>]) -> Option<String> {
     match kind {
         "plane" => {
             let points = plane_points(scene)?;
-            let h = h_signature(&points, &two);
-            let parts: Vec<String> = h.iter().map(i64::to_string).collect();
-            Some(format!("h({})", parts.join(",")))
+            Some(format_h(&h_signature(&points, &two)))
         }
         "sphere" => {
             let points = sphere_points(scene)?;
@@ -61,6 +69,11 @@ pub fn label(scene: &Scene, states: &[Vec<f64>]) -> Option<String> {
         }
         _ => None,
     }
+}
+
+fn format_h(h: &[i64]) -> String {
+    let parts: Vec<String> = h.iter().map(i64::to_string).collect();
+    format!("h({})", parts.join(","))
 }
 
 /// The exact homotopy class of a plane path as a reduced word (the H-signature is its
