@@ -1,6 +1,6 @@
 //! [`Classes`]: how many distinct classes a run's modes fall into, and which share one.
 
-use super::label;
+use super::Labeller;
 use crate::ModeSet;
 use serde::{Deserialize, Serialize};
 
@@ -57,8 +57,9 @@ pub fn label_modes(set: &mut ModeSet) {
     let Some(scene) = set.scene.as_ref() else {
         return;
     };
+    let labeller = Labeller::new(scene);
     for mode in &mut set.modes {
-        mode.class = label(scene, &mode.states);
+        mode.class = labeller.label(&mode.states);
     }
     let labels: Vec<Option<String>> = set.modes.iter().map(|m| m.class.clone()).collect();
     set.classes = labels

@@ -2,6 +2,7 @@
 //! result file can be labelled again without its problem file).
 
 use super::cover::Cover;
+use super::holes::surface_holes;
 use super::h_signature::{h_signature, plane_word, polygon_interior_point};
 use super::se2::se2_points;
 use super::sphere::SphereCuts;
@@ -32,42 +33,65 @@ use crate::space::{Klein, Mobius, Torus};
 /// assert_eq!(label(&loaded.scene, &below).as_deref(), Some("h(0)"));
 /// ```
 pub fn label(scene: &Scene, states: &[Vec<f64>]) -> Option<String> {
-    let kind = scene.space.as_ref()?.kind.as_str();
-    if kind == "se2" {
-        let positions: Vec<[f64; 2]> = states
-            .iter()
-            .map(|s| (s.len() == 3 && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
-            .collect::<Option<_>>()?;
-        let points = se2_points(scene)?;
-        return (positions.len() >= 2).then(|| format_h(&h_signature(&points, &positions)));
-    }
-    let two: Vec<[f64; 2]> = states
-        .iter()
-        .map(|s| (s.len() == 2 && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
-        .collect::<Option<_>>()?;
-    if two.len() < 2 {
-        return None;
-    }
-    match kind {
-        "plane" => {
-            let points = plane_points(scene)?;
-            Some(format_h(&h_signature(&points, &two)))
-        }
-        "sphere" => {
-            let points = sphere_points(scene)?;
-            let cuts = SphereCuts::new(&points)?;
-            let path: Vec<[f64; 3]> = two.iter().map(|&[t, p]| unit(t, p)).collect();
-            Some(cuts.word(&path).format(&cuts.names()))
-        }
-        "torus" | "mobius" | "klein" => {
-            let (cover, points, half_width) = surface_points(scene, kind)?;
-            if points.is_empty() {
-                return deck_label(cover, &two);
+    Labeller::new(scene).label(states)
+}
+
+/// [`label`] for many paths of one scene: the holes and cuts are found once.
+pub struct Labeller {
+    how: How,
+}
+
+enum How {
+    Plane(Vec<[f64; 2]>),
+    Se2(Vec<[f64; 2]>),
+    Sphere(SphereCuts),
+    Surface(CutSystem),
+    Deck(Cover),
+    Nothing,
+}
+
+impl Labeller {
+    /// The labeller of `scene`.
+    pub fn new(scene: &Scene) -> Self {
+        let kind = scene.space.as_ref().map_or("", |s| s.kind.as_str());
+        let how = match kind {
+            "plane" => plane_points(scene).map(How::Plane),
+            "se2" => se2_points(scene).map(How::Se2),
+            "sphere" => sphere_points(scene).and_then(|p| SphereCuts::new(&p)).map(How::Sphere),
+            "torus" | "mobius" | "klein" => {
+                surface_points(scene, kind).and_then(|(cover, points, half_width)| {
+                    if points.is_empty() {
+                        Some(How::Deck(cover))
+                    } else {
+                        CutSystem::new(cover, &points, half_width).map(How::Surface)
+                    }
+                })
             }
-            let cuts = CutSystem::new(cover, &points, half_width)?;
-            Some(cuts.word(&two).format(&cuts.names()))
+            _ => None,
+        };
+        Labeller { how: how.unwrap_or(How::Nothing) }
+    }
+
+    /// The label of the path `states` (state coordinates).
+    pub fn label(&self, states: &[Vec<f64>]) -> Option<String> {
+        let dimension = if matches!(self.how, How::Se2(_)) { 3 } else { 2 };
+        let two: Vec<[f64; 2]> = states
+            .iter()
+            .map(|s| (s.len() == dimension && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
+            .collect::<Option<_>>()?;
+        if two.len() < 2 {
+            return None;
         }
-        _ => None,
+        match &self.how {
+            How::Plane(points) | How::Se2(points) => Some(format_h(&h_signature(points, &two))),
+            How::Sphere(cuts) => {
+                let path: Vec<[f64; 3]> = two.iter().map(|&[t, p]| unit(t, p)).collect();
+                Some(cuts.word(&path).format(&cuts.names()))
+            }
+            How::Surface(cuts) => Some(cuts.word(&two).format(&cuts.names())),
+            How::Deck(cover) => deck_label(*cover, &two),
+            How::Nothing => None,
+        }
     }
 }
 
@@ -112,46 +136,40 @@ fn sphere_points(scene: &Scene) -> Option<Vec<[f64; 3]>> {
     Some(points)
 }
 
-/// The cover of a torus, Möbius strip or Klein bottle, and one point inside each hole:
-/// the surface point closest to the ball's centre, where that point is blocked.
+/// The cover of a torus, Möbius strip or Klein bottle, and one point inside each hole
+/// ([`surface_holes`]); `None` when a hole is not a disc.
 fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f64)> {
     use crate::space::StateSpace;
     let spec = scene.space.as_ref()?;
     let reach = scene.robot.radius;
-    let blocked = |p: [f64; 3], c: [f64; 3], r: f64| {
-        let d2: f64 = (0..3).map(|i| (p[i] - c[i]).powi(2)).sum();
-        d2.sqrt() < r + reach
+    let balls = &scene.balls;
+    let clearance = |p: [f64; 3]| {
+        balls
+            .iter()
+            .map(|b| {
+                let d2: f64 = (0..3).map(|i| (p[i] - b.center[i]).powi(2)).sum();
+                d2.sqrt() - (b.radius + reach)
+            })
+            .fold(f64::INFINITY, f64::min)
     };
-    let mut points = Vec::new();
     match kind {
         "torus" => {
             let t = Torus::new(spec.major_radius.unwrap_or(1.0), spec.minor_radius.unwrap_or(0.6)).ok()?;
-            for b in &scene.balls {
-                let s = t.project(b.center);
-                if blocked(t.embed(&s), b.center, b.radius) {
-                    points.push(s);
-                }
-            }
+            let projections: Vec<[f64; 2]> = balls.iter().map(|b| t.project(b.center)).collect();
+            let points = surface_holes(Cover::Torus, 0.0, |p| t.embed(&p), clearance, &projections)?;
             Some((Cover::Torus, points, 0.0))
         }
         "mobius" => {
             let m = Mobius::new(spec.radius.unwrap_or(1.0), spec.half_width.unwrap_or(0.5)).ok()?;
-            for b in &scene.balls {
-                let s = m.project(b.center);
-                if blocked(m.embed(&s), b.center, b.radius) {
-                    points.push(s);
-                }
-            }
-            Some((Cover::Mobius, points, m.half_width()))
+            let w = m.half_width();
+            let projections: Vec<[f64; 2]> = balls.iter().map(|b| m.project(b.center)).collect();
+            let points = surface_holes(Cover::Mobius, w, |p| m.embed(&p), clearance, &projections)?;
+            Some((Cover::Mobius, points, w))
         }
         _ => {
             let k = Klein::new();
-            for b in &scene.balls {
-                let s = k.project(b.center);
-                if blocked(k.embed(&s), b.center, b.radius) {
-                    points.push(s);
-                }
-            }
+            let projections: Vec<[f64; 2]> = balls.iter().map(|b| k.project(b.center)).collect();
+            let points = surface_holes(Cover::Klein, 0.0, |p| k.embed(&p), clearance, &projections)?;
             Some((Cover::Klein, points, 0.0))
         }
     }

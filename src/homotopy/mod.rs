@@ -6,6 +6,7 @@
 mod classes;
 mod cover;
 mod h_signature;
+mod holes;
 mod label;
 mod se2;
 mod sphere;
@@ -17,7 +18,8 @@ mod word;
 pub use classes::{Classes, label_modes};
 pub use cover::{Cover, Deck};
 pub use h_signature::{h_signature, plane_word, polygon_interior_point};
-pub use label::{label, plane_class, plane_points};
+pub use holes::{GRID, surface_holes};
+pub use label::{Labeller, label, plane_class, plane_points};
 pub use se2::se2_points;
 pub use sphere::SphereCuts;
 pub use surface_word::{CutSystem, deck_label};

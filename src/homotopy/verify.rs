@@ -1,6 +1,6 @@
 //! [`verify`]: a run's modes against the taut-path ground truth of its plane problem.
 
-use super::{label, plane_class, taut_paths};
+use super::{Labeller, plane_class, taut_paths};
 use crate::error::Result;
 use crate::io::Scene;
 use crate::modes::{Equivalence, densify, hausdorff};
@@ -21,7 +21,7 @@ pub const REQUIRED_RATIO: f64 = 1.5;
 pub struct TruthPath {
     /// Its length.
     pub length: f64,
-    /// Its class label (as [`label`] gives it).
+    /// Its class label (as [`label`](super::label) gives it).
     pub class: Option<String>,
     /// Start, wrapped vertices, goal.
     pub points: Vec<[f64; 2]>,
@@ -87,6 +87,7 @@ impl Verification {
 /// problem's `epsilon`.
 pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification> {
     let plane = plane_of(scene);
+    let labeller = Labeller::new(scene);
     let longest = set.modes.iter().map(|m| m.cost).fold(0.0, f64::max);
     let straight = match (scene.start.as_slice(), scene.goal.as_slice()) {
         ([a, b], [c, d]) => (a - c).hypot(b - d),
@@ -116,7 +117,7 @@ pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification
                 .fold(f64::INFINITY, f64::min);
             TruthPath {
                 length: t.length,
-                class: label(scene, &to_states(&t.points)),
+                class: labeller.label(&to_states(&t.points)),
                 points: t.points.clone(),
                 nearest_other,
                 required: t.length <= REQUIRED_RATIO * shortest * (1.0 + 1e-9) && nearest_other > epsilon,
@@ -141,7 +142,7 @@ pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification
         }
         modes.push(ModeCheck {
             cost: m.cost,
-            class: label(scene, &m.states),
+            class: labeller.label(&m.states),
             truth: matched,
             distance,
             taut,
