@@ -93,7 +93,9 @@ pub enum Error {
         message: String,
     },
     /// `pathmodes verify` found a run that misses a required mode or reports a false one.
-    #[error("verification failed: {missed} required taut paths missed, {false_modes} modes not taut")]
+    #[error(
+        "verification failed: {missed} required taut paths missed, {false_modes} modes not taut"
+    )]
     Verification {
         /// Required taut paths no mode is.
         missed: usize,

@@ -72,7 +72,10 @@ fn hole_box<S: StateSpace>(p: &Problem<S>, centre: [f64; 2], window: [f64; 2]) -
     for i in -60..=60 {
         for j in -60..=60 {
             let d = [window[0] * i as f64 / 60.0, window[1] * j as f64 / 60.0];
-            let Ok(mut s) = p.space.state_from_coordinates(&[centre[0] + d[0], centre[1] + d[1]]) else {
+            let Ok(mut s) = p
+                .space
+                .state_from_coordinates(&[centre[0] + d[0], centre[1] + d[1]])
+            else {
                 continue;
             };
             p.space.enforce_bounds(&mut s);
@@ -86,7 +89,13 @@ fn hole_box<S: StateSpace>(p: &Problem<S>, centre: [f64; 2], window: [f64; 2]) -
 
 /// A path from `start` round the box `centre ± half` on the side `side` (±1 in v) to
 /// `goal`.
-fn around(start: [f64; 2], goal: [f64; 2], centre: [f64; 2], half: [f64; 2], side: f64) -> Vec<[f64; 2]> {
+fn around(
+    start: [f64; 2],
+    goal: [f64; 2],
+    centre: [f64; 2],
+    half: [f64; 2],
+    side: f64,
+) -> Vec<[f64; 2]> {
     let (a, b) = (half[0], side * half[1]);
     vec![
         start,
@@ -110,12 +119,42 @@ struct Case {
 }
 
 const CASES: [Case; 6] = [
-    Case { world: "plane-two-discs", hole: [5.0, 6.5], window: [1.6, 1.4], domain: [[0.0, 10.0], [0.0, 10.0]] },
-    Case { world: "plane-cup", hole: [6.5, 5.0], window: [4.0, 4.0], domain: [[0.0, 10.0], [0.0, 10.0]] },
-    Case { world: "sphere", hole: [0.0, PI / 2.0], window: [1.0, 1.0], domain: [[-PI, PI], [0.2, 2.9]] },
-    Case { world: "torus", hole: [1.57, 1.57], window: [1.2, 1.5], domain: [[0.0, 2.0 * PI], [0.0, 2.0 * PI]] },
-    Case { world: "mobius", hole: [1.586, 0.0], window: [0.8, 0.45], domain: [[0.0, 2.0 * PI], [-0.5, 0.5]] },
-    Case { world: "klein", hole: [0.54, 1.1], window: [0.4, 1.0], domain: [[0.0, PI], [0.0, 2.0 * PI]] },
+    Case {
+        world: "plane-two-discs",
+        hole: [5.0, 6.5],
+        window: [1.6, 1.4],
+        domain: [[0.0, 10.0], [0.0, 10.0]],
+    },
+    Case {
+        world: "plane-cup",
+        hole: [6.5, 5.0],
+        window: [4.0, 4.0],
+        domain: [[0.0, 10.0], [0.0, 10.0]],
+    },
+    Case {
+        world: "sphere",
+        hole: [0.0, PI / 2.0],
+        window: [1.0, 1.0],
+        domain: [[-PI, PI], [0.2, 2.9]],
+    },
+    Case {
+        world: "torus",
+        hole: [1.57, 1.57],
+        window: [1.2, 1.5],
+        domain: [[0.0, 2.0 * PI], [0.0, 2.0 * PI]],
+    },
+    Case {
+        world: "mobius",
+        hole: [1.586, 0.0],
+        window: [0.8, 0.45],
+        domain: [[0.0, 2.0 * PI], [-0.5, 0.5]],
+    },
+    Case {
+        world: "klein",
+        hole: [0.54, 1.1],
+        window: [0.4, 1.0],
+        domain: [[0.0, PI], [0.0, 2.0 * PI]],
+    },
 ];
 
 fn point_in(domain: [[f64; 2]; 2], f: [f64; 2]) -> [f64; 2] {
@@ -180,7 +219,12 @@ fn case_windows_hold_their_holes() {
     for case in &CASES {
         let loaded = world(case.world);
         let half = with_problem!(&loaded.problem, p => hole_box(p, case.hole, case.window));
-        assert!(half[0] > 0.0 && half[1] > 0.0, "{}: no hole at {:?}", case.world, case.hole);
+        assert!(
+            half[0] > 0.0 && half[1] > 0.0,
+            "{}: no hole at {:?}",
+            case.world,
+            case.hole
+        );
         assert!(
             half[0] < 0.95 * case.window[0] && half[1] < 0.95 * case.window[1],
             "{}: hole {half:?} fills the window {:?}",
@@ -197,12 +241,17 @@ fn paper_surfaces_label_modes_apart() {
         for seed in [1, 2, 3] {
             let mut loaded = world(name);
             loaded.problem.params_mut().seed = seed;
-            let mut set = with_problem!(&loaded.problem, p => Estimator::new(p).run().to_mode_set(p));
+            let mut set =
+                with_problem!(&loaded.problem, p => Estimator::new(p).run().to_mode_set(p));
             set.scene = Some(loaded.scene.clone());
             pathmodes::homotopy::label_modes(&mut set);
             let classes = set.classes.clone().expect("surface modes are labelled");
             assert_eq!(classes.unlabelled, 0, "{name} seed {seed}");
-            assert!(classes.shared.is_empty(), "{name} seed {seed}: {:?}", set.modes.iter().map(|m| &m.class).collect::<Vec<_>>());
+            assert!(
+                classes.shared.is_empty(),
+                "{name} seed {seed}: {:?}",
+                set.modes.iter().map(|m| &m.class).collect::<Vec<_>>()
+            );
             assert_eq!(classes.distinct, set.modes.len());
         }
     }
@@ -214,11 +263,22 @@ fn paper_surfaces_label_modes_apart() {
 fn se2_windows_get_three_labels() {
     let loaded = world("se2-three-windows");
     let through = |y: f64| vec![vec![1.0, 5.0, 0.0], vec![5.0, y, 0.3], vec![9.0, 5.0, 0.0]];
-    let labels: Vec<Option<String>> = [2.0, 5.0, 8.0].iter().map(|&y| label(&loaded.scene, &through(y))).collect();
+    let labels: Vec<Option<String>> = [2.0, 5.0, 8.0]
+        .iter()
+        .map(|&y| label(&loaded.scene, &through(y)))
+        .collect();
     assert!(labels.iter().all(Option::is_some), "{labels:?}");
-    assert!(labels[0] != labels[1] && labels[1] != labels[2] && labels[0] != labels[2], "{labels:?}");
+    assert!(
+        labels[0] != labels[1] && labels[1] != labels[2] && labels[0] != labels[2],
+        "{labels:?}"
+    );
     // Turning the body on the way does not change the label.
-    let turned = vec![vec![1.0, 5.0, 0.0], vec![5.0, 2.0, 3.0], vec![7.0, 3.0, -2.0], vec![9.0, 5.0, 0.0]];
+    let turned = vec![
+        vec![1.0, 5.0, 0.0],
+        vec![5.0, 2.0, 3.0],
+        vec![7.0, 3.0, -2.0],
+        vec![9.0, 5.0, 0.0],
+    ];
     assert_eq!(label(&loaded.scene, &turned), labels[0]);
     let mut offset = loaded.scene.clone();
     for part in &mut offset.robot.shapes {

@@ -35,7 +35,10 @@ fn run(file: &std::path::Path, seed: u64) -> ModeSet {
 #[test]
 fn every_polygon_world_finds_every_required_taut_path_in_ten_seeds() {
     let worlds = polygon_worlds();
-    assert!(worlds.len() >= 2, "plane-cup and plane-maze at least: {worlds:?}");
+    assert!(
+        worlds.len() >= 2,
+        "plane-cup and plane-maze at least: {worlds:?}"
+    );
     for file in &worlds {
         let loaded = load_problem(file).unwrap();
         let epsilon = loaded.problem.params().epsilon;
@@ -53,12 +56,19 @@ fn every_polygon_world_finds_every_required_taut_path_in_ten_seeds() {
                 report.missed_required().is_empty(),
                 "{} seed {seed}: missed {:?}",
                 file.display(),
-                report.missed_required().iter().map(|&i| &report.truth[i]).collect::<Vec<_>>()
+                report
+                    .missed_required()
+                    .iter()
+                    .map(|&i| &report.truth[i])
+                    .collect::<Vec<_>>()
             );
             required = report.truth.iter().filter(|t| t.required).count();
             assert!(required >= 1);
         }
-        eprintln!("{}: {required} required taut paths found in 10 of 10 seeds", file.display());
+        eprintln!(
+            "{}: {required} required taut paths found in 10 of 10 seeds",
+            file.display()
+        );
     }
 }
 
@@ -109,25 +119,51 @@ fn verify_command_exit_codes() {
             .output()
             .expect("pathmodes runs")
     };
-    let o = pathmodes(&["run", "worlds/plane-cup.toml", "--json", good.to_str().unwrap()]);
+    let o = pathmodes(&[
+        "run",
+        "worlds/plane-cup.toml",
+        "--json",
+        good.to_str().unwrap(),
+    ]);
     assert!(o.status.success());
-    let o = pathmodes(&["verify", good.to_str().unwrap(), "--problem", "worlds/plane-cup.toml"]);
+    let o = pathmodes(&[
+        "verify",
+        good.to_str().unwrap(),
+        "--problem",
+        "worlds/plane-cup.toml",
+    ]);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(0), "{stdout}");
     assert!(stdout.contains("found 2 of 2 taut paths"), "{stdout}");
     // Drop a mode: exit code 5, and the miss is named with its length.
-    let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&good).unwrap()).unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&good).unwrap()).unwrap();
     v["modes"].as_array_mut().unwrap().pop();
     let bad = dir.join("cup-missing.json");
     std::fs::write(&bad, v.to_string()).unwrap();
-    let o = pathmodes(&["verify", bad.to_str().unwrap(), "--problem", "worlds/plane-cup.toml"]);
+    let o = pathmodes(&[
+        "verify",
+        bad.to_str().unwrap(),
+        "--problem",
+        "worlds/plane-cup.toml",
+    ]);
     assert_eq!(o.status.code(), Some(5));
     assert!(String::from_utf8_lossy(&o.stdout).contains("11.4340 (required)"));
     assert!(String::from_utf8_lossy(&o.stderr).starts_with("Error: verification failed"));
     // Discs are outside the ground truth: bad input, exit code 3.
     let discs = dir.join("discs.json");
-    let o = pathmodes(&["run", "worlds/plane-one-disc.toml", "--json", discs.to_str().unwrap()]);
+    let o = pathmodes(&[
+        "run",
+        "worlds/plane-one-disc.toml",
+        "--json",
+        discs.to_str().unwrap(),
+    ]);
     assert!(o.status.success());
-    let o = pathmodes(&["verify", discs.to_str().unwrap(), "--problem", "worlds/plane-one-disc.toml"]);
+    let o = pathmodes(&[
+        "verify",
+        discs.to_str().unwrap(),
+        "--problem",
+        "worlds/plane-one-disc.toml",
+    ]);
     assert_eq!(o.status.code(), Some(3));
 }

@@ -11,7 +11,7 @@
 //! a disc the labels would not be exact, and there are none.
 
 use super::cover::Cover;
-use std::collections::{BTreeSet, HashMap};
+use std::collections::BTreeSet;
 use std::f64::consts::{PI, TAU};
 
 /// Grid cells per axis of the scan.
@@ -55,11 +55,12 @@ pub fn surface_holes(
                 k += 1;
                 for di in -1..=1 {
                     for dj in -1..=1 {
-                        if let Some((x, y)) = grid.cell(a as i64 + di, b as i64 + dj) {
-                            if blocked(x, y) && piece[x * GRID + y] == usize::MAX {
-                                piece[x * GRID + y] = id;
-                                cells.push((x, y));
-                            }
+                        if let Some((x, y)) = grid.cell(a as i64 + di, b as i64 + dj)
+                            && blocked(x, y)
+                            && piece[x * GRID + y] == usize::MAX
+                        {
+                            piece[x * GRID + y] = id;
+                            cells.push((x, y));
                         }
                     }
                 }
@@ -67,7 +68,10 @@ pub fn surface_holes(
             pieces.push(cells);
         }
     }
-    if pieces.iter().any(|cells| grid.euler_characteristic(cells) != 1) {
+    if pieces
+        .iter()
+        .any(|cells| grid.euler_characteristic(cells) != 1)
+    {
         return None;
     }
     // Points: projections first (in ball order), one per piece; then the deepest cell of
@@ -120,7 +124,10 @@ impl Grid {
     }
 
     fn centre(&self, i: usize, j: usize) -> [f64; 2] {
-        [self.u0 + (i as f64 + 0.5) * self.du, self.v0 + (j as f64 + 0.5) * self.dv]
+        [
+            self.u0 + (i as f64 + 0.5) * self.du,
+            self.v0 + (j as f64 + 0.5) * self.dv,
+        ]
     }
 
     fn cell_of(&self, p: [f64; 2]) -> Option<(usize, usize)> {
@@ -175,7 +182,7 @@ impl Grid {
     /// V - E + F of the union of the closed cells.
     fn euler_characteristic(&self, cells: &[(usize, usize)]) -> i64 {
         let mut vertices = BTreeSet::new();
-        let mut edges: HashMap<((i64, i64), (i64, i64)), ()> = HashMap::new();
+        let mut edges = BTreeSet::new();
         for &(i, j) in cells {
             let (i, j) = (i as i64, j as i64);
             let corners = [
@@ -187,7 +194,7 @@ impl Grid {
             for k in 0..4 {
                 vertices.insert(corners[k]);
                 let (a, b) = (corners[k], corners[(k + 1) % 4]);
-                edges.insert(if a < b { (a, b) } else { (b, a) }, ());
+                edges.insert(if a < b { (a, b) } else { (b, a) });
             }
         }
         vertices.len() as i64 - edges.len() as i64 + cells.len() as i64
@@ -219,9 +226,19 @@ mod tests {
             let b = (q[0] - PI).hypot(q[1] - (PI - 1.0));
             a.min(b) - 0.3
         };
-        assert_eq!(surface_holes(Cover::Klein, 0.0, flat, seam, &[]).unwrap().len(), 1);
+        assert_eq!(
+            surface_holes(Cover::Klein, 0.0, flat, seam, &[])
+                .unwrap()
+                .len(),
+            1
+        );
         // Two blobs: two points, the given projection kept for the first.
-        let two = |q: [f64; 3]| (q[0] - 1.0).hypot(q[1] - 1.0).min((q[0] - 4.0).hypot(q[1] - 4.0)) - 0.3;
+        let two = |q: [f64; 3]| {
+            (q[0] - 1.0)
+                .hypot(q[1] - 1.0)
+                .min((q[0] - 4.0).hypot(q[1] - 4.0))
+                - 0.3
+        };
         let holes = surface_holes(Cover::Torus, 0.0, flat, two, &[[4.01, 3.99]]).unwrap();
         assert_eq!(holes.len(), 2);
         assert_eq!(holes[0], [4.01, 3.99]);

@@ -1,13 +1,13 @@
 //! [`label`]: a path's homotopy class label, computed from the [`Scene`] alone (so that a
 //! result file can be labelled again without its problem file).
 
+use super::Word;
 use super::cover::Cover;
-use super::holes::surface_holes;
 use super::h_signature::{h_signature, plane_word, polygon_interior_point};
+use super::holes::surface_holes;
 use super::se2::se2_points;
 use super::sphere::SphereCuts;
 use super::surface_word::{CutSystem, deck_label};
-use super::Word;
 use crate::io::Scene;
 use crate::space::{Klein, Mobius, Torus};
 
@@ -57,7 +57,9 @@ impl Labeller {
         let how = match kind {
             "plane" => plane_points(scene).map(How::Plane),
             "se2" => se2_points(scene).map(How::Se2),
-            "sphere" => sphere_points(scene).and_then(|p| SphereCuts::new(&p)).map(How::Sphere),
+            "sphere" => sphere_points(scene)
+                .and_then(|p| SphereCuts::new(&p))
+                .map(How::Sphere),
             "torus" | "mobius" | "klein" => {
                 surface_points(scene, kind).and_then(|(cover, points, half_width)| {
                     if points.is_empty() {
@@ -69,15 +71,23 @@ impl Labeller {
             }
             _ => None,
         };
-        Labeller { how: how.unwrap_or(How::Nothing) }
+        Labeller {
+            how: how.unwrap_or(How::Nothing),
+        }
     }
 
     /// The label of the path `states` (state coordinates).
     pub fn label(&self, states: &[Vec<f64>]) -> Option<String> {
-        let dimension = if matches!(self.how, How::Se2(_)) { 3 } else { 2 };
+        let dimension = if matches!(self.how, How::Se2(_)) {
+            3
+        } else {
+            2
+        };
         let two: Vec<[f64; 2]> = states
             .iter()
-            .map(|s| (s.len() == dimension && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
+            .map(|s| {
+                (s.len() == dimension && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]])
+            })
             .collect::<Option<_>>()?;
         if two.len() < 2 {
             return None;
@@ -154,9 +164,14 @@ fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f6
     };
     match kind {
         "torus" => {
-            let t = Torus::new(spec.major_radius.unwrap_or(1.0), spec.minor_radius.unwrap_or(0.6)).ok()?;
+            let t = Torus::new(
+                spec.major_radius.unwrap_or(1.0),
+                spec.minor_radius.unwrap_or(0.6),
+            )
+            .ok()?;
             let projections: Vec<[f64; 2]> = balls.iter().map(|b| t.project(b.center)).collect();
-            let points = surface_holes(Cover::Torus, 0.0, |p| t.embed(&p), clearance, &projections)?;
+            let points =
+                surface_holes(Cover::Torus, 0.0, |p| t.embed(&p), clearance, &projections)?;
             Some((Cover::Torus, points, 0.0))
         }
         "mobius" => {
@@ -169,7 +184,8 @@ fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f6
         _ => {
             let k = Klein::new();
             let projections: Vec<[f64; 2]> = balls.iter().map(|b| k.project(b.center)).collect();
-            let points = surface_holes(Cover::Klein, 0.0, |p| k.embed(&p), clearance, &projections)?;
+            let points =
+                surface_holes(Cover::Klein, 0.0, |p| k.embed(&p), clearance, &projections)?;
             Some((Cover::Klein, points, 0.0))
         }
     }

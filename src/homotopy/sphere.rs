@@ -37,7 +37,11 @@ impl SphereCuts {
                 scale(n, 1.0 / norm(n))
             } else if dot(p1, p) < 0.0 {
                 // Antipodal: any great circle; a fixed one.
-                let helper = if p1[2].abs() < 0.9 { [0.0, 0.0, 1.0] } else { [1.0, 0.0, 0.0] };
+                let helper = if p1[2].abs() < 0.9 {
+                    [0.0, 0.0, 1.0]
+                } else {
+                    [1.0, 0.0, 0.0]
+                };
                 let c = cross(p1, helper);
                 scale(c, 1.0 / norm(c))
             } else {
@@ -45,7 +49,11 @@ impl SphereCuts {
             };
             let toward = cross(normal, p1);
             let angle = norm(cross(p1, p)).atan2(dot(p1, p));
-            let angle = if norm(n) > 1e-3 { angle } else { std::f64::consts::PI };
+            let angle = if norm(n) > 1e-3 {
+                angle
+            } else {
+                std::f64::consts::PI
+            };
             let (s, c) = (0.5 * angle).sin_cos();
             let mid = add(scale(p1, c), scale(toward, s));
             let g = names.len();

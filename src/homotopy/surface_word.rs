@@ -24,8 +24,8 @@
 //! Without holes the class is the deck transformation taking the goal to the lifted
 //! path's end, written `a^k b^m` (`k` crossings of the `u` seam, `m` of the `v` seam).
 
-use super::cover::{Cover, Deck};
 use super::Word;
+use super::cover::{Cover, Deck};
 use std::f64::consts::TAU;
 
 /// One cut in the cover: a segment from `from` to `to`, generator `generator`.
@@ -64,24 +64,49 @@ impl CutSystem {
         };
         match cover {
             Cover::Mobius => {
-                cuts.push(Cut { from: p1, to: [p1[0], edge], generator: 0 });
-                cuts.push(Cut { from: [p1[0], -edge], to: p1, generator: 1 });
+                cuts.push(Cut {
+                    from: p1,
+                    to: [p1[0], edge],
+                    generator: 0,
+                });
+                cuts.push(Cut {
+                    from: [p1[0], -edge],
+                    to: p1,
+                    generator: 1,
+                });
             }
             Cover::Torus | Cover::Klein => {
-                cuts.push(Cut { from: p1, to: [p1[0], p1[1] + TAU], generator: 0 });
+                cuts.push(Cut {
+                    from: p1,
+                    to: [p1[0], p1[1] + TAU],
+                    generator: 0,
+                });
                 // Directed against u, so that moving +v across it counts +1 (at least
                 // where it is not too steep).
-                cuts.push(Cut { from: along_u, to: p1, generator: 1 });
+                cuts.push(Cut {
+                    from: along_u,
+                    to: p1,
+                    generator: 1,
+                });
             }
         }
         names.push("a".into());
         names.push("b".into());
         for (i, &p) in points.iter().enumerate().skip(1) {
             let q = in_domain(cover, p1, along_u, p)?;
-            cuts.push(Cut { from: p1, to: q, generator: names.len() });
+            cuts.push(Cut {
+                from: p1,
+                to: q,
+                generator: names.len(),
+            });
             names.push(format!("c{}", i + 1));
         }
-        let system = CutSystem { cover, cuts, names, base: p1 };
+        let system = CutSystem {
+            cover,
+            cuts,
+            names,
+            base: p1,
+        };
         // Every cut's lifts must keep clear of every point's lifts but its own ends.
         for cut in &system.cuts {
             for &p in points {
@@ -200,7 +225,9 @@ fn crossing(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<(f64, 
     let x = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
     let len2 = e[0] * e[0] + e[1] * e[1];
     let s = ((x[0] - c[0]) * e[0] + (x[1] - c[1]) * e[1]) / len2;
-    (0.0..=1.0).contains(&s).then_some((t, if la { 1 } else { -1 }))
+    (0.0..=1.0)
+        .contains(&s)
+        .then_some((t, if la { 1 } else { -1 }))
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -254,7 +281,9 @@ mod tests {
         back.extend(around.iter().rev());
         assert!(cuts.word(&back).is_empty());
         let klein = CutSystem::new(Cover::Klein, &[[1.0, 3.0]], 0.0).unwrap();
-        let across: Vec<[f64; 2]> = (0..=20).map(|i| [(0.5 + i as f64 * 0.2) % PI, 1.0]).collect();
+        let across: Vec<[f64; 2]> = (0..=20)
+            .map(|i| [(0.5 + i as f64 * 0.2) % PI, 1.0])
+            .collect();
         assert!(!klein.word(&across).is_empty());
     }
 }

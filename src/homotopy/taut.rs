@@ -44,7 +44,11 @@ pub fn taut_paths(scene: &Scene, max_length: f64) -> Result<Vec<TautPath>> {
     let world = World::of(scene)?;
     let n = world.nodes.len();
     let visible: Vec<Vec<bool>> = (0..n)
-        .map(|i| (0..n).map(|j| i != j && world.free(world.nodes[i].at, world.nodes[j].at)).collect())
+        .map(|i| {
+            (0..n)
+                .map(|j| i != j && world.free(world.nodes[i].at, world.nodes[j].at))
+                .collect()
+        })
         .collect();
     let mut found: Vec<TautPath> = Vec::new();
     let mut stack = vec![START];
@@ -113,7 +117,16 @@ impl World {
             .iter()
             .map(|v| Polygon::new(v.clone()))
             .collect::<Result<Vec<_>>>()?;
-        let mut nodes = vec![Node { at: start, vertex: None }, Node { at: goal, vertex: None }];
+        let mut nodes = vec![
+            Node {
+                at: start,
+                vertex: None,
+            },
+            Node {
+                at: goal,
+                vertex: None,
+            },
+        ];
         for (pi, poly) in polygons.iter().enumerate() {
             let v = poly.vertices();
             let m = v.len();
@@ -126,11 +139,18 @@ impl World {
                     x0 < b[0] && b[0] < x1 && y0 < b[1] && b[1] < y1
                 });
                 if convex && inside {
-                    nodes.push(Node { at: b, vertex: Some((pi, j)) });
+                    nodes.push(Node {
+                        at: b,
+                        vertex: Some((pi, j)),
+                    });
                 }
             }
         }
-        Ok(World { polygons, nodes, goal })
+        Ok(World {
+            polygons,
+            nodes,
+            goal,
+        })
     }
 
     /// Depth-first search over taut continuations of `stack`, pruned by length.
@@ -154,16 +174,20 @@ impl World {
             if reach + dist(self.nodes[next].at, self.goal) > max_length * (1.0 + 1e-9) {
                 continue;
             }
-            if let Some(p) = prev {
-                if !self.taut(p, here, next) {
-                    continue;
-                }
+            if let Some(p) = prev
+                && !self.taut(p, here, next)
+            {
+                continue;
             }
             stack.push(next);
             if next == GOAL {
                 let points: Vec<[f64; 2]> = stack.iter().map(|&i| self.nodes[i].at).collect();
                 let class = plane_class(scene, &points).unwrap_or_default();
-                found.push(TautPath { points, length: reach, class });
+                found.push(TautPath {
+                    points,
+                    length: reach,
+                    class,
+                });
                 if found.len() > MAX_PATHS {
                     return Err(Error::InvalidProblem {
                         message: format!(
@@ -279,7 +303,9 @@ mod tests {
             start = [1.0, 5.0]
             goal = [9.0, 5.0]
         "#;
-        crate::io::parse_problem(text, "square.toml".as_ref()).unwrap().scene
+        crate::io::parse_problem(text, "square.toml".as_ref())
+            .unwrap()
+            .scene
     }
 
     #[test]

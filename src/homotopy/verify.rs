@@ -1,11 +1,11 @@
 //! [`verify`]: a run's modes against the taut-path ground truth of its plane problem.
 
 use super::{Labeller, plane_class, taut_paths};
+use crate::ModeSet;
 use crate::error::Result;
 use crate::io::Scene;
 use crate::modes::{Equivalence, densify, hausdorff};
 use crate::space::Plane;
-use crate::ModeSet;
 use serde::Serialize;
 
 /// How much longer than its class's taut path a mode may be and still count as that
@@ -73,7 +73,9 @@ impl Verification {
 
     /// Modes that are not taut paths.
     pub fn false_modes(&self) -> Vec<usize> {
-        (0..self.modes.len()).filter(|&i| !self.modes[i].taut).collect()
+        (0..self.modes.len())
+            .filter(|&i| !self.modes[i].taut)
+            .collect()
     }
 
     /// No false mode and no required path missed.
@@ -97,7 +99,9 @@ pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification
     let mut bound = (longest * (1.0 + 2.0 * LENGTH_TOLERANCE)).max(REQUIRED_RATIO * straight);
     let mut truth = taut_paths(scene, bound)?;
     for _ in 0..8 {
-        let need = truth.first().map_or(2.0 * bound, |s| REQUIRED_RATIO * s.length * 1.001);
+        let need = truth
+            .first()
+            .map_or(2.0 * bound, |s| REQUIRED_RATIO * s.length * 1.001);
         if need <= bound {
             break;
         }
@@ -106,33 +110,58 @@ pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification
     }
     let shortest = truth.first().map_or(f64::INFINITY, |t| t.length);
     let step = 0.05 * epsilon;
-    let dense_truth: Vec<Vec<[f64; 2]>> = truth.iter().map(|t| densify(&plane, &t.points, step)).collect();
+    let dense_truth: Vec<Vec<[f64; 2]>> = truth
+        .iter()
+        .map(|t| densify(&plane, &t.points, step))
+        .collect();
     let mut records: Vec<TruthPath> = truth
         .iter()
         .enumerate()
         .map(|(i, t)| {
             let nearest_other = (0..truth.len())
                 .filter(|&j| j != i)
-                .map(|j| hausdorff(&plane, &dense_truth[i], &dense_truth[j], Equivalence::Symmetric, f64::INFINITY))
+                .map(|j| {
+                    hausdorff(
+                        &plane,
+                        &dense_truth[i],
+                        &dense_truth[j],
+                        Equivalence::Symmetric,
+                        f64::INFINITY,
+                    )
+                })
                 .fold(f64::INFINITY, f64::min);
             TruthPath {
                 length: t.length,
                 class: labeller.label(&to_states(&t.points)),
                 points: t.points.clone(),
                 nearest_other,
-                required: t.length <= REQUIRED_RATIO * shortest * (1.0 + 1e-9) && nearest_other > epsilon,
+                required: t.length <= REQUIRED_RATIO * shortest * (1.0 + 1e-9)
+                    && nearest_other > epsilon,
                 found_by: None,
             }
         })
         .collect();
     let mut modes = Vec::new();
     for (mi, m) in set.modes.iter().enumerate() {
-        let states: Vec<[f64; 2]> = m.states.iter().filter(|s| s.len() == 2).map(|s| [s[0], s[1]]).collect();
+        let states: Vec<[f64; 2]> = m
+            .states
+            .iter()
+            .filter(|s| s.len() == 2)
+            .map(|s| [s[0], s[1]])
+            .collect();
         let class = plane_class(scene, &states);
-        let matched = class.as_ref().and_then(|c| truth.iter().position(|t| &t.class == c));
+        let matched = class
+            .as_ref()
+            .and_then(|c| truth.iter().position(|t| &t.class == c));
         let dense = densify(&plane, &states, step);
         let distance = matched.map_or(f64::INFINITY, |ti| {
-            hausdorff(&plane, &dense, &dense_truth[ti], Equivalence::Symmetric, f64::INFINITY)
+            hausdorff(
+                &plane,
+                &dense,
+                &dense_truth[ti],
+                Equivalence::Symmetric,
+                f64::INFINITY,
+            )
         });
         let taut = matched.is_some_and(|ti| {
             distance <= epsilon && m.cost <= truth[ti].length * (1.0 + LENGTH_TOLERANCE)
@@ -148,7 +177,12 @@ pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification
             taut,
         });
     }
-    Ok(Verification { epsilon, bound, truth: records, modes })
+    Ok(Verification {
+        epsilon,
+        bound,
+        truth: records,
+        modes,
+    })
 }
 
 fn plane_of(scene: &Scene) -> Plane {

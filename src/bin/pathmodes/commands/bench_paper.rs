@@ -92,6 +92,8 @@ struct Row {
     modes: Range,
     vertices: Mean,
     converged_runs: usize,
+    /// Runs in which two modes carried the same homotopy class label.
+    shared_class_runs: usize,
     paper: PaperFigures,
 }
 
@@ -132,18 +134,24 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
         let mut modes = Vec::new();
         let mut vertices = Vec::new();
         let mut converged = 0;
+        let mut shared_class_runs = 0;
         for run in 0..args.runs {
             let mut loaded = parse_problem(paper.text, paper.file.as_ref())?;
             let params = loaded.problem.params_mut();
             params.seed = u64::from(run) + 1;
             params.max_cost_ratio = args.max_cost_ratio;
             params.validate()?;
-            let set = estimate(&loaded.problem);
+            let mut set = estimate(&loaded.problem);
+            set.scene = Some(loaded.scene.clone());
+            pathmodes::homotopy::label_modes(&mut set);
+            let classes = set.classes.clone().unwrap_or_default();
+            shared_class_runs += usize::from(!classes.shared.is_empty());
             eprintln!(
-                "{:>7} seed {:>3}: {} modes, {:.3} s, {} vertices, {}",
+                "{:>7} seed {:>3}: {} modes ({} classes), {:.3} s, {} vertices, {}",
                 paper.surface,
                 run + 1,
                 set.modes.len(),
+                classes.distinct,
                 set.time_s,
                 set.roadmap.vertices,
                 set.termination
@@ -166,6 +174,7 @@ pub fn bench_paper(args: BenchPaperArgs) -> anyhow::Result<()> {
                 mean: vertices.iter().sum::<f64>() / vertices.len() as f64,
             },
             converged_runs: converged,
+            shared_class_runs,
             paper: PaperFigures {
                 time_s: paper.t_mean,
                 time_std: paper.t_std,

@@ -36,7 +36,11 @@ pub fn print_mode_table(set: &ModeSet) {
             "classes: {} distinct among {} labelled modes; shared: {}",
             c.distinct,
             set.modes.len() - c.unlabelled,
-            if shared.is_empty() { "none".to_string() } else { shared.join(", ") }
+            if shared.is_empty() {
+                "none".to_string()
+            } else {
+                shared.join(", ")
+            }
         );
     }
 }

@@ -43,7 +43,10 @@ fn print_report(r: &Verification) {
         r.bound,
         r.epsilon
     );
-    println!("{:>5}  {:>10}  {:>9}  {:>8}  {:>6}  class", "taut", "length", "nearest", "required", "mode");
+    println!(
+        "{:>5}  {:>10}  {:>9}  {:>8}  {:>6}  class",
+        "taut", "length", "nearest", "required", "mode"
+    );
     for (i, t) in r.truth.iter().enumerate() {
         println!(
             "{:>5}  {:>10.4}  {:>9.4}  {:>8}  {:>6}  {}",
@@ -55,7 +58,10 @@ fn print_report(r: &Verification) {
             t.class.as_deref().unwrap_or("-")
         );
     }
-    println!("{:>5}  {:>10}  {:>9}  {:>6}  {:>5}  class", "mode", "cost", "distance", "taut", "truth");
+    println!(
+        "{:>5}  {:>10}  {:>9}  {:>6}  {:>5}  class",
+        "mode", "cost", "distance", "taut", "truth"
+    );
     for (i, m) in r.modes.iter().enumerate() {
         println!(
             "{:>5}  {:>10.4}  {:>9.4}  {:>6}  {:>5}  {}",
@@ -72,12 +78,22 @@ fn print_report(r: &Verification) {
         .truth
         .iter()
         .filter(|t| t.found_by.is_none())
-        .map(|t| format!("{:.4}{}", t.length, if t.required { " (required)" } else { "" }))
+        .map(|t| {
+            format!(
+                "{:.4}{}",
+                t.length,
+                if t.required { " (required)" } else { "" }
+            )
+        })
         .collect();
     println!(
         "found {found} of {} taut paths; missed: {}; false modes: {}",
         r.truth.len(),
-        if missed.is_empty() { "none".to_string() } else { missed.join(", ") },
+        if missed.is_empty() {
+            "none".to_string()
+        } else {
+            missed.join(", ")
+        },
         r.false_modes().len()
     );
 }
