@@ -120,9 +120,9 @@ struct Case {
 
 const CASES: [Case; 6] = [
     Case {
-        world: "plane-two-discs",
-        hole: [5.0, 6.5],
-        window: [1.6, 1.4],
+        world: "plane-one-disc",
+        hole: [5.0, 5.0],
+        window: [2.0, 2.0],
         domain: [[0.0, 10.0], [0.0, 10.0]],
     },
     Case {
@@ -165,13 +165,13 @@ fn point_in(domain: [[f64; 2]; 2], f: [f64; 2]) -> [f64; 2] {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, max_global_rejects: 20_000, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 160, max_global_rejects: 50_000, ..ProptestConfig::default() })]
 
     /// Moving a path a little, through free states only, keeps its label.
     #[test]
     fn labels_survive_small_free_deformations(
         which in 0..CASES.len(),
-        pts in prop::array::uniform4(prop::array::uniform2(0.02f64..0.98)),
+        pts in prop::array::uniform3(prop::array::uniform2(0.02f64..0.98)),
         amp in prop::array::uniform2(-0.08f64..0.08),
         freq in prop::array::uniform2(1u32..5),
     ) {

@@ -138,6 +138,16 @@ fn verify_command_exit_codes() {
     // Drop a mode: exit code 5, and the miss is named with its length.
     let mut v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&good).unwrap()).unwrap();
+    // The run's JSON carries a class per mode and the summary.
+    assert_eq!(v["classes"]["distinct"], 2, "{v}");
+    assert_eq!(v["classes"]["shared"], serde_json::json!([]));
+    assert!(
+        v["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|m| m["class"].is_string())
+    );
     v["modes"].as_array_mut().unwrap().pop();
     let bad = dir.join("cup-missing.json");
     std::fs::write(&bad, v.to_string()).unwrap();
