@@ -174,10 +174,10 @@ impl World {
             if reach + dist(self.nodes[next].at, self.goal) > max_length * (1.0 + 1e-9) {
                 continue;
             }
-            if let Some(p) = prev {
-                if !self.taut(p, here, next) {
-                    continue;
-                }
+            if let Some(p) = prev
+                && !self.taut(p, here, next)
+            {
+                continue;
             }
             stack.push(next);
             if next == GOAL {

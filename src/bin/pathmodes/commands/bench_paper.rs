@@ -95,6 +95,8 @@ struct Row {
     modes: Range,
     vertices: Mean,
     converged_runs: usize,
+    /// Runs in which two modes carried the same homotopy class label.
+    shared_class_runs: usize,
     paper: PaperFigures,
 }
 
@@ -143,6 +145,7 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
         let mut modes = Vec::new();
         let mut vertices = Vec::new();
         let mut converged = 0;
+        let mut shared_class_runs = 0;
         for run in 0..args.runs {
             let mut loaded = parse_problem(paper.text, paper.file.as_ref())?;
             let params = loaded.problem.params_mut();
@@ -153,15 +156,20 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
             }
             params.validate()?;
             bars.start(format!("{} seed {}", paper.surface, run + 1));
-            let set = estimate(&loaded.problem, &stop, &bars);
+            let mut set = estimate(&loaded.problem, &stop, &bars);
             if set.termination == Termination::Interrupted {
                 break;
             }
+            set.scene = Some(loaded.scene.clone());
+            pathmodes::homotopy::label_modes(&mut set);
+            let classes = set.classes.clone().unwrap_or_default();
+            shared_class_runs += usize::from(!classes.shared.is_empty());
             bars.println(format!(
-                "{:>7} seed {:>3}: {} modes, {:.3} s, {} vertices, {}",
+                "{:>7} seed {:>3}: {} modes ({} classes), {:.3} s, {} vertices, {}",
                 paper.surface,
                 run + 1,
                 set.modes.len(),
+                classes.distinct,
                 set.time_s,
                 set.roadmap.vertices,
                 set.termination
@@ -187,6 +195,7 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
                 mean: vertices.iter().sum::<f64>() / vertices.len() as f64,
             },
             converged_runs: converged,
+            shared_class_runs,
             paper: PaperFigures {
                 time_s: paper.t_mean,
                 time_std: paper.t_std,

@@ -7,7 +7,7 @@ use pathmodes::io::{load_problem, write_atomic};
 use pathmodes::{Error, ModeSet};
 
 /// `pathmodes verify`: prints the ground truth and the modes, checked; fails with
-/// [`Error::Verification`] (exit code 5) when a required taut path is missed or a mode
+/// [`Error::Verification`] (exit code 6) when a required taut path is missed or a mode
 /// is not taut.
 pub fn verify(args: VerifyArgs) -> anyhow::Result<()> {
     let text = std::fs::read_to_string(&args.result).map_err(|source| Error::Io {
