@@ -166,8 +166,8 @@ fn invalid_paths_are_reported_with_their_lines_and_counted() {
     assert_eq!(v["invalid_count"], 4);
     let membership = v["membership"].as_array().unwrap();
     assert_eq!(membership.len(), 7);
-    for k in 1..=4 {
-        assert!(membership[k].is_null(), "path {k}: {}", membership[k]);
+    for (k, m) in membership.iter().enumerate().take(5).skip(1) {
+        assert!(m.is_null(), "path {k}: {m}");
     }
     assert_eq!(membership[0], membership[6], "both above the discs");
     assert_ne!(membership[0], membership[5], "above and below");
