@@ -192,3 +192,18 @@ fn python_reads_the_joint_trajectories_of_an_arm_result() {
     assert!((last * 1e-9 - 2f64.sqrt()).abs() < 1e-6, "{last}");
     assert_eq!(summary["problem"]["joint_names"], serde_json::json!(names));
 }
+
+#[test]
+fn python_reads_a_surface_run_with_the_surface_and_its_hole() {
+    let dir = common::scratch("mcap-python-torus");
+    let (json, mcap) = (dir.join("r.json"), dir.join("r.mcap"));
+    let set = run("worlds/torus.toml", &json, &mcap);
+    let Some(summary) = read_with_python(&mcap) else {
+        return;
+    };
+    assert_matches(&summary, &set);
+    let entities = summary["scene_entities"].as_array().unwrap();
+    for id in ["surface", "ball_0"] {
+        assert!(entities.iter().any(|e| e == id), "{id}: {entities:?}");
+    }
+}

@@ -205,6 +205,8 @@ pub struct Line {
 pub const LINE_STRIP: u8 = 0;
 /// Line loop (`Line::kind`).
 pub const LINE_LOOP: u8 = 1;
+/// Line list: separate segments 0–1, 2–3, ... (`Line::kind`).
+pub const LINE_LIST: u8 = 2;
 
 /// `foxglove.TriangleListPrimitive`.
 #[derive(Clone, Debug, Serialize)]

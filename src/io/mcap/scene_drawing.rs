@@ -3,19 +3,22 @@
 //! coloured line strip of its 3-D points.
 
 use super::foxglove::{
-    Color, Cylinder, KeyValue, LINE_LOOP, LINE_STRIP, Line, Pose, SceneEntity, SceneUpdate, Solid,
-    Text, Triangles, Vector3,
+    Color, Cylinder, KeyValue, LINE_LIST, LINE_LOOP, LINE_STRIP, Line, Pose, SceneEntity,
+    SceneUpdate, Solid, Text, Triangles, Vector3,
 };
 use crate::collision::mesh::load_mesh;
 use crate::collision::{PlacedShape, ShapeSpec};
 use crate::io::Scene;
 use crate::modes::ModeSet;
+use crate::space::surface::Parametrization;
+use crate::space::{Klein, Mobius, Sphere, Torus};
 
 const OBSTACLE: Color = Color::rgba(0.55, 0.55, 0.6, 0.8);
 const HOLE: Color = Color::rgba(0.8, 0.3, 0.3, 0.6);
 const START: Color = Color::rgba(0.1, 0.8, 0.2, 1.0);
 const GOAL: Color = Color::rgba(0.9, 0.2, 0.1, 1.0);
 const BOUNDS: Color = Color::rgba(0.2, 0.2, 0.2, 1.0);
+const SURFACE: Color = Color::rgba(0.5, 0.5, 0.5, 0.5);
 /// Mode colours, cheapest first (cycled).
 const PALETTE: [Color; 8] = [
     Color::rgba(0.12, 0.47, 0.71, 1.0),
@@ -71,6 +74,7 @@ pub fn scene_update(set: &ModeSet) -> SceneUpdate {
     let mut entities = Vec::new();
     if let Some(scene) = &set.scene {
         entities.extend(bounds(scene));
+        entities.extend(surface(scene));
         entities.extend(obstacles(scene));
         for (id, p, c) in [
             ("start", scene.start_point, START),
@@ -140,6 +144,59 @@ fn bounds(scene: &Scene) -> Option<SceneEntity> {
             .map(|p| [p[0], p[1], z].into())
             .collect(),
         color: BOUNDS,
+        colors: Vec::new(),
+        indices: Vec::new(),
+    });
+    Some(e)
+}
+
+/// A surface as a wireframe: 24 lines of constant u and 12 of constant v.
+fn surface(scene: &Scene) -> Option<SceneEntity> {
+    let spec = scene.space.as_ref()?;
+    let parametrization: Box<dyn Parametrization> = match spec.kind.as_str() {
+        "sphere" => Box::new(Sphere::new(spec.radius.unwrap_or(1.0)).ok()?),
+        "torus" => Box::new(
+            Torus::new(
+                spec.major_radius.unwrap_or(1.0),
+                spec.minor_radius.unwrap_or(0.6),
+            )
+            .ok()?,
+        ),
+        "mobius" => {
+            Box::new(Mobius::new(spec.radius.unwrap_or(1.0), spec.half_width.unwrap_or(0.5)).ok()?)
+        }
+        "klein" => Box::new(Klein::new()),
+        _ => return None,
+    };
+    let [[u0, u1], [v0, v1]] = parametrization.domain();
+    let at = |i: usize, n: usize, lo: f64, hi: f64| lo + (hi - lo) * i as f64 / n as f64;
+    let mut points: Vec<Vector3> = Vec::new();
+    let mut segment =
+        |a: [f64; 3], b: [f64; 3]| points.extend([Vector3::from(a), Vector3::from(b)]);
+    let (lines_u, lines_v, steps) = (24, 12, 48);
+    for i in 0..lines_u {
+        let u = at(i, lines_u, u0, u1);
+        for k in 0..steps {
+            let (va, vb) = (at(k, steps, v0, v1), at(k + 1, steps, v0, v1));
+            segment(parametrization.point(u, va), parametrization.point(u, vb));
+        }
+    }
+    for j in 0..=lines_v {
+        let v = at(j, lines_v, v0, v1);
+        for k in 0..steps {
+            let (ua, ub) = (at(k, steps, u0, u1), at(k + 1, steps, u0, u1));
+            segment(parametrization.point(ua, v), parametrization.point(ub, v));
+        }
+    }
+    let mut e = entity("surface");
+    e.metadata.push(meta("kind", &spec.kind));
+    e.lines.push(Line {
+        kind: LINE_LIST,
+        pose: Pose::default(),
+        thickness: 1.0,
+        scale_invariant: true,
+        points,
+        color: SURFACE,
         colors: Vec::new(),
         indices: Vec::new(),
     });
