@@ -48,6 +48,11 @@ fn what_we_write_we_read_back_and_export_writes_what_run_writes() {
         let from_export = read_mcap(&exported).unwrap();
         assert_eq!(from_run.set, set, "{world}");
         assert_eq!(from_export, from_run, "{world}");
+        // Floats survive the JSON file exactly, so the files are the same byte for byte.
+        assert!(
+            std::fs::read(&mcap).unwrap() == std::fs::read(&exported).unwrap(),
+            "{world}: export and run --mcap wrote different files"
+        );
         assert_eq!(from_run.metadata["seed"], set.seed.to_string());
         assert_eq!(from_run.message_counts["/pathmodes/modes"], set.modes.len());
         // And in memory, without the JSON file in between.
