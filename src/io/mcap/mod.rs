@@ -3,6 +3,7 @@
 mod foxglove;
 mod reader;
 mod scene_drawing;
+mod scene_obstacles;
 mod schemas;
 mod writer;
 
