@@ -92,6 +92,18 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// A result cannot be drawn (it lacks what a picture needs).
+    #[error("cannot draw the result: {message}")]
+    Render {
+        /// What is missing or wrong.
+        message: String,
+    },
+    /// Painting a picture failed (a drawing backend's error).
+    #[error("painting the picture failed: {message}")]
+    Draw {
+        /// The backend's message.
+        message: String,
+    },
 }
 
 /// `Result` with the crate's [`Error`].
@@ -110,7 +122,7 @@ impl Error {
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Io { .. } => 4,
-            Error::Serialize { .. } => 1,
+            Error::Serialize { .. } | Error::Draw { .. } => 1,
             _ => 3,
         }
     }

@@ -7,6 +7,7 @@ pub mod io;
 pub mod modes;
 pub mod optimize;
 pub mod problem;
+pub mod render;
 pub mod roadmap;
 pub mod space;
 pub mod validity;

@@ -18,6 +18,8 @@ pub struct Cli {
 pub enum Command {
     /// Estimate the modes of a problem file and print them.
     Run(RunArgs),
+    /// Draw a result (the JSON of `run --json`) as SVG and/or PNG.
+    Render(RenderArgs),
     /// Benchmarks.
     Bench {
         /// Which benchmark.
@@ -44,6 +46,26 @@ pub struct RunArgs {
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Draw the result as SVG to this file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Draw the result as PNG to this file.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
+}
+
+/// `pathmodes render`.
+#[derive(Debug, clap::Args)]
+#[command(group(clap::ArgGroup::new("pictures").required(true).multiple(true).args(["svg", "png"])))]
+pub struct RenderArgs {
+    /// A result file (JSON written by `pathmodes run --json`).
+    pub result: PathBuf,
+    /// Write the picture as SVG to this file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Write the picture as PNG to this file.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
 }
 
 /// `pathmodes bench ...`.
@@ -114,6 +136,22 @@ mod tests {
                 .command
                 .is_none()
         );
+    }
+
+    #[test]
+    fn parses_render_and_needs_a_picture() {
+        let cli = Cli::try_parse_from(["pathmodes", "render", "r.json", "--png", "r.png"]).unwrap();
+        let Some(Command::Render(args)) = cli.command else {
+            panic!("expected render")
+        };
+        assert_eq!(args.png.unwrap(), PathBuf::from("r.png"));
+        assert!(args.svg.is_none());
+        assert!(Cli::try_parse_from(["pathmodes", "render", "r.json"]).is_err());
+        let run = Cli::try_parse_from(["pathmodes", "run", "w.toml", "--svg", "w.svg"]).unwrap();
+        let Some(Command::Run(args)) = run.command else {
+            panic!("expected run")
+        };
+        assert_eq!(args.svg.unwrap(), PathBuf::from("w.svg"));
     }
 
     #[test]

@@ -30,6 +30,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
         write_atomic(&out, text.as_bytes())?;
     }
+    super::render::write_pictures(&set, args.svg.as_deref(), args.png.as_deref())?;
     Ok(())
 }
 
