@@ -24,15 +24,27 @@ pub(crate) fn frame(set: &ModeSet) -> Picture {
     let mut p = Picture::new(WIDTH, HEIGHT);
     let n = set.modes.len();
     let title = format!(
-        "{}: {} mode{} on the {} ({})",
+        "{}: {} mode{} {} ({})",
         set.problem,
         n,
         if n == 1 { "" } else { "s" },
-        set.space,
+        where_(&set.space),
         set.termination
     );
     p.push(text([24.0, 26.0], title, 20.0));
     p
+}
+
+/// Where the modes are, in words: "on the Klein bottle", "in SE(2)".
+fn where_(kind: &str) -> String {
+    match kind {
+        "mobius" => "on the Möbius strip".into(),
+        "klein" => "on the Klein bottle".into(),
+        "se2" => "in SE(2)".into(),
+        "se3" => "in SE(3)".into(),
+        "arm" => "of the arm".into(),
+        other => format!("on the {other}"),
+    }
 }
 
 fn text(at: [f64; 2], s: String, size: f64) -> Item {
