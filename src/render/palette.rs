@@ -42,6 +42,24 @@ pub fn mode_colour(index: usize) -> Rgb {
     MODE_COLOURS[index % MODE_COLOURS.len()]
 }
 
+/// The line width (pixels) of mode `index` of `count`: the first (cheapest) mode widest,
+/// so that where modes share a stretch of path the earlier ones show on both sides of
+/// the later ones drawn over them.
+///
+/// ```
+/// use pathmodes::render::palette::mode_width;
+/// assert_eq!(mode_width(0, 1), 3.0);
+/// assert!(mode_width(0, 3) > mode_width(1, 3) && mode_width(1, 3) > mode_width(2, 3));
+/// assert_eq!(mode_width(2, 3), 2.5);
+/// ```
+pub fn mode_width(index: usize, count: usize) -> f64 {
+    if count <= 1 {
+        return 3.0;
+    }
+    let rest = (count - 1 - index.min(count - 1)) as f64 / (count - 1) as f64;
+    2.5 + 2.5 * rest
+}
+
 /// `colour` lit with `intensity` (0 black, 1 itself; above 1 towards white).
 ///
 /// ```

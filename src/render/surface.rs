@@ -184,7 +184,7 @@ pub(crate) fn add_modes_and_markers(scene3: &mut Scene3, set: &ModeSet, scene: &
         scene3.curves.push(Curve {
             points: m.points.clone(),
             colour: mode_colour(i),
-            width: 3.0,
+            width: super::palette::mode_width(i, set.modes.len()),
         });
     }
     for (at, colour) in [(scene.start_point, START), (scene.goal_point, GOAL)] {

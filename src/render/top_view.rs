@@ -79,7 +79,7 @@ pub(crate) fn picture(set: &ModeSet, scene: &Scene) -> Picture {
         picture.push(Item::Line {
             points: m.points.iter().map(|p| px([p[0], p[1]])).collect(),
             paint: Paint::solid(colour),
-            width: 3.0,
+            width: super::palette::mode_width(i, set.modes.len()),
         });
     }
     for (state, colour) in [(&scene.start, START), (&scene.goal, GOAL)] {
