@@ -232,3 +232,21 @@ fn render_rejects_malformed_json_with_exit_code_3() {
     let o = pathmodes(&["render", s(&dir.join("missing.json")), "--svg", s(&svg)]);
     assert_eq!(o.status.code(), Some(4));
 }
+
+#[test]
+fn results_without_modes_or_with_absurd_coordinates_still_draw() {
+    // No path found: the picture has the obstacles and a legend saying so.
+    let (set, ..) = run_with_pictures("plane-one-disc");
+    let mut empty = set.clone();
+    empty.modes.clear();
+    let picture = pathmodes::render::render(&empty).unwrap();
+    let svg = picture.to_svg().unwrap();
+    assert!(svg.contains("no path found"));
+    roxmltree::Document::parse(&svg).unwrap();
+    assert!(!picture.to_png().unwrap().is_empty());
+    // Coordinates far outside the room are drawn (clipped), not a hang or a panic.
+    let mut far = set;
+    far.modes[0].points[0] = [1e300, -1e300, 0.0];
+    let picture = pathmodes::render::render(&far).unwrap();
+    assert!(!picture.to_png().unwrap().is_empty());
+}

@@ -107,8 +107,12 @@ fn colour(p: Paint) -> RGBAColor {
     RGBAColor(p.rgb[0], p.rgb[1], p.rgb[2], p.alpha)
 }
 
+/// The backend pixel of a picture point; far-off points (a result with absurd
+/// coordinates) are pulled in so that rasterizing stays bounded.
 fn pixel(p: [f64; 2], k: f64) -> (i32, i32) {
-    ((p[0] * k).round() as i32, (p[1] * k).round() as i32)
+    const FAR: f64 = 1e5;
+    let c = |x: f64| (x * k).round().clamp(-FAR, FAR) as i32;
+    (c(p[0]), c(p[1]))
 }
 
 /// The pixels of `points`, without repeats: plotters' bitmap backend draws a wide line
