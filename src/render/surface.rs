@@ -14,6 +14,9 @@ use crate::modes::ModeSet;
 use crate::space::surface::Parametrization;
 use crate::space::{Klein, Mobius, Sphere, Torus};
 
+/// Pieces per side of a face that a hole's rim passes through.
+const RIM_SPLIT: usize = 4;
+
 /// How a surface is drawn.
 struct Style {
     view: View,
@@ -104,17 +107,26 @@ pub(crate) fn picture(set: &ModeSet, scene: &Scene, surface: &Surface) -> Pictur
     let Style { view, grid, alpha } = surface.style();
     let shape = surface.parametrization();
     let point = |u: f64, v: f64| shape.point(u, v);
-    // Surface points inside a hole are grey (the punctured part), blended over a band
-    // about a face wide so that the hole's rim is smooth rather than a staircase.
+    // Surface points inside a hole are grey (the punctured part). Faces the hole's rim
+    // passes through are split RIM_SPLIT × RIM_SPLIT and blended over a band as wide as
+    // the pieces, so that the rim is smooth rather than a staircase of faces.
     let [[u0, u1], [v0, v1]] = shape.domain();
-    let band = 0.5 * (size_of(shape) * ((u1 - u0) / grid.0 as f64 + (v1 - v0) / grid.1 as f64));
-    let colour = |c: [f64; 3]| {
-        let depth = scene
+    let face_size =
+        0.5 * (size_of(shape) * ((u1 - u0) / grid.0 as f64 + (v1 - v0) / grid.1 as f64));
+    let band = face_size / RIM_SPLIT as f64;
+    let depth_in_hole = |c: [f64; 3]| {
+        scene
             .balls
             .iter()
             .map(|b| b.radius - norm(sub(c, b.center)))
-            .fold(f64::NEG_INFINITY, f64::max);
-        mix(SURFACE, OBSTACLE, (depth / band + 0.5).clamp(0.0, 1.0))
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let colour = |c: [f64; 3]| {
+        mix(
+            SURFACE,
+            OBSTACLE,
+            (depth_in_hole(c) / band + 0.5).clamp(0.0, 1.0),
+        )
     };
     let outward = |p: [f64; 3]| surface.outward(p).unwrap_or(p);
     let closed = surface.outward([1.0, 0.0, 0.0]).is_some();
@@ -124,13 +136,27 @@ pub(crate) fn picture(set: &ModeSet, scene: &Scene, surface: &Surface) -> Pictur
             .iter()
             .any(|b| norm(sub(p, b.center)) < b.radius)
     };
-    let mut faces = tessellate::parametric(
+    let faces = tessellate::parametric(
         &point,
         shape.domain(),
         grid,
         &colour,
         closed.then_some(&outward as &dyn Fn([f64; 3]) -> [f64; 3]),
     );
+    let mut faces: Vec<_> = faces
+        .into_iter()
+        .flat_map(|f| {
+            let near_rim = f
+                .corners
+                .iter()
+                .any(|&c| depth_in_hole(c).abs() < 1.5 * face_size);
+            if near_rim {
+                tessellate::split(&f, RIM_SPLIT, &colour)
+            } else {
+                vec![f]
+            }
+        })
+        .collect();
     // The surface inside a (solid) hole cannot be seen: leaving it out spares the depth
     // sort from ordering it against the ball around it.
     // Faces across the rim stay, so that no gap opens between surface and ball.

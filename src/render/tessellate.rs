@@ -48,6 +48,39 @@ pub(crate) fn parametric(
     faces
 }
 
+/// A quad split into `n × n` quads (bilinearly), each coloured by `colour` at its
+/// centre; other faces come back whole.
+pub(crate) fn split(face: &Face, n: usize, colour: &dyn Fn([f64; 3]) -> Rgb) -> Vec<Face> {
+    let [a, b, c, d] = match face.corners.as_slice() {
+        [a, b, c, d] => [*a, *b, *c, *d],
+        _ => return vec![face.clone()],
+    };
+    let at = |s: f64, t: f64| {
+        [0, 1, 2]
+            .map(|k| (1.0 - t) * ((1.0 - s) * a[k] + s * b[k]) + t * ((1.0 - s) * d[k] + s * c[k]))
+    };
+    let n = n.max(1);
+    let step = 1.0 / n as f64;
+    let mut pieces = Vec::with_capacity(n * n);
+    for i in 0..n {
+        for j in 0..n {
+            let (s0, t0) = (i as f64 * step, j as f64 * step);
+            let corners = vec![
+                at(s0, t0),
+                at(s0 + step, t0),
+                at(s0 + step, t0 + step),
+                at(s0, t0 + step),
+            ];
+            pieces.push(Face {
+                colour: colour(centroid(&corners)),
+                corners,
+                ..face.clone()
+            });
+        }
+    }
+    pieces
+}
+
 /// A ball as a latitude–longitude mesh.
 pub(crate) fn ball(centre: [f64; 3], radius: f64, look: Look) -> Vec<Face> {
     let point = |u: f64, v: f64| {
@@ -196,6 +229,42 @@ mod tests {
     use super::*;
     use crate::render::painter::face_normal;
     use crate::render::projection::dot;
+
+    #[test]
+    fn split_covers_the_quad() {
+        let look = Look {
+            colour: [0; 3],
+            alpha: 1.0,
+            edge: None,
+        };
+        let face = &shape(
+            &PlacedShape::new(
+                ShapeSpec::Box {
+                    half_extents: [1.0; 3],
+                },
+                Default::default(),
+            ),
+            &RigidPose::IDENTITY,
+            look,
+        )
+        .unwrap()[0];
+        let pieces = split(face, 3, &|c| [(c[1] > 0.0) as u8 * 200, 0, 0]);
+        assert_eq!(pieces.len(), 9);
+        let area = |f: &Face| {
+            let (u, v) = (
+                sub(f.corners[1], f.corners[0]),
+                sub(f.corners[3], f.corners[0]),
+            );
+            let n = crate::render::projection::cross(u, v);
+            dot(n, n).sqrt()
+        };
+        let total: f64 = pieces.iter().map(area).sum();
+        assert!((total - area(face)).abs() < 1e-12);
+        // Each piece has its own colour.
+        assert!(
+            pieces.iter().any(|p| p.colour[0] == 200) && pieces.iter().any(|p| p.colour[0] == 0)
+        );
+    }
 
     #[test]
     fn box_normals_point_out() {
