@@ -130,6 +130,18 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// A result cannot be drawn (it lacks what a picture needs).
+    #[error("cannot draw the result: {message}")]
+    Render {
+        /// What is missing or wrong.
+        message: String,
+    },
+    /// Painting a picture failed (a drawing backend's error).
+    #[error("painting the picture failed: {message}")]
+    Draw {
+        /// The backend's message.
+        message: String,
+    },
 }
 
 /// `Result` with the crate's [`Error`].
@@ -153,7 +165,7 @@ impl Error {
             Error::Io { .. } => 4,
             Error::NoPath { .. } => 5,
             Error::Interrupted { .. } => 130,
-            Error::Serialize { .. } => 1,
+            Error::Serialize { .. } | Error::Draw { .. } => 1,
             Error::Verification { .. } => 6,
             _ => 3,
         }

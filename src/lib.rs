@@ -9,6 +9,7 @@ pub mod modes;
 pub mod optimize;
 pub mod planners;
 pub mod problem;
+pub mod render;
 pub mod roadmap;
 pub mod space;
 pub mod validity;

@@ -27,6 +27,8 @@ pub enum Command {
     Export(ExportArgs),
     /// Compress a database of recorded paths into its modes.
     Compress(CompressArgs),
+    /// Draw a result (the JSON of `run --json`) as SVG and/or PNG.
+    Render(RenderArgs),
     /// Benchmarks.
     Bench {
         /// Which benchmark.
@@ -56,6 +58,12 @@ pub struct RunArgs {
     /// Write the result as MCAP to this file (channels: see the README's "MCAP export").
     #[arg(long)]
     pub mcap: Option<PathBuf>,
+    /// Draw the result as SVG to this file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Draw the result as PNG to this file.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
 }
 
 /// `pathmodes export`.
@@ -96,6 +104,20 @@ pub struct VerifyArgs {
     /// Write the comparison as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+}
+
+/// `pathmodes render`.
+#[derive(Debug, clap::Args)]
+#[command(group(clap::ArgGroup::new("pictures").required(true).multiple(true).args(["svg", "png"])))]
+pub struct RenderArgs {
+    /// A result file (JSON written by `pathmodes run --json`).
+    pub result: PathBuf,
+    /// Write the picture as SVG to this file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Write the picture as PNG to this file.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
 }
 
 /// `pathmodes bench ...`.
@@ -223,6 +245,22 @@ mod tests {
                 .unwrap()
                 .quiet
         );
+    }
+
+    #[test]
+    fn parses_render_and_needs_a_picture() {
+        let cli = Cli::try_parse_from(["pathmodes", "render", "r.json", "--png", "r.png"]).unwrap();
+        let Some(Command::Render(args)) = cli.command else {
+            panic!("expected render")
+        };
+        assert_eq!(args.png.unwrap(), PathBuf::from("r.png"));
+        assert!(args.svg.is_none());
+        assert!(Cli::try_parse_from(["pathmodes", "render", "r.json"]).is_err());
+        let run = Cli::try_parse_from(["pathmodes", "run", "w.toml", "--svg", "w.svg"]).unwrap();
+        let Some(Command::Run(args)) = run.command else {
+            panic!("expected run")
+        };
+        assert_eq!(args.svg.unwrap(), PathBuf::from("w.svg"));
     }
 
     #[test]

@@ -3,6 +3,7 @@
 mod bench_paper;
 mod compress;
 mod export;
+mod render;
 mod report;
 mod run;
 mod verify;
@@ -18,6 +19,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Verify(args)) => verify::verify(args),
         Some(Command::Export(args)) => export::export(args),
         Some(Command::Compress(args)) => compress::compress(args),
+        Some(Command::Render(args)) => render::render(args),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
         }) => bench_paper::bench_paper(args, quiet),

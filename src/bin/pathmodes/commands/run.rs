@@ -43,6 +43,7 @@ pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
         write_atomic(out, text.as_bytes())?;
     }
+    super::render::write_pictures(&set, args.svg.as_deref(), args.png.as_deref())?;
     if let Some(out) = &args.mcap {
         write_mcap(&set, out)?;
     }
