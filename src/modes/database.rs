@@ -6,6 +6,14 @@ use crate::optimize::PathOptimizer;
 use crate::problem::{ModeDistance, Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
+use rayon::prelude::*;
+
+/// The next path of a mode after one optimizer iteration, computed apart from the
+/// database (see [`ModeDatabase::optimize_open`]).
+pub struct Optimized<S: StateSpace> {
+    id: u64,
+    path: Path<S>,
+}
 
 /// The multi-mode database of the paper.
 pub struct ModeDatabase<S: StateSpace> {
@@ -114,6 +122,118 @@ impl<S: StateSpace> ModeDatabase<S> {
         true
     }
 
+    /// Number of modes that have not converged.
+    pub fn open_count(&self) -> usize {
+        self.modes.iter().filter(|m| !m.converged).count()
+    }
+
+    /// Take several proposed paths at once: the same as [`propose`](Self::propose) on
+    /// each in order (same ids, same seeds, same result), with the validity checks and
+    /// the first optimizer iterations run in parallel.
+    pub fn propose_all(
+        &mut self,
+        problem: &Problem<S>,
+        optimizer: &dyn PathOptimizer<S>,
+        paths: Vec<Path<S>>,
+    ) {
+        let valid: Vec<bool> = paths.par_iter().map(|p| problem.check_path(p)).collect();
+        let numbered: Vec<(u64, Path<S>)> = paths
+            .into_iter()
+            .zip(valid)
+            .filter(|(_, ok)| *ok)
+            .map(|(path, _)| {
+                self.next_id += 1;
+                (self.next_id - 1, path)
+            })
+            .collect();
+        let step = self.step;
+        let candidates: Vec<Mode<S>> = numbered
+            .into_par_iter()
+            .map(|(id, path)| {
+                let seed = iteration_seed(problem.params.seed, id, 0);
+                let optimized = optimizer.iterate(problem, &path, seed);
+                let mut candidate = Mode::new(problem, id, optimized, step);
+                candidate.iterations = 1;
+                candidate
+            })
+            .collect();
+        for candidate in candidates {
+            match self.equivalent_to(problem, &candidate, None) {
+                Some(i) => {
+                    self.merges += 1;
+                    if candidate.cost < self.modes[i].cost {
+                        self.modes[i] = candidate;
+                    }
+                }
+                None => self.modes.push(candidate),
+            }
+        }
+    }
+
+    /// The next iteration of the first `limit` unconverged modes (in database order),
+    /// computed in parallel; the database itself is unchanged until
+    /// [`apply_optimized`](Self::apply_optimized). Each iteration is seeded by its mode
+    /// and iteration count, so the result does not depend on the number of threads.
+    pub fn optimize_open(
+        &self,
+        problem: &Problem<S>,
+        optimizer: &dyn PathOptimizer<S>,
+        limit: usize,
+    ) -> Vec<Optimized<S>> {
+        let open: Vec<&Mode<S>> = self
+            .modes
+            .iter()
+            .filter(|m| !m.converged)
+            .take(limit)
+            .collect();
+        open.into_par_iter()
+            .map(|mode| {
+                let seed = iteration_seed(problem.params.seed, mode.id, mode.iterations);
+                Optimized {
+                    id: mode.id,
+                    path: optimizer.iterate(problem, &mode.path, seed),
+                }
+            })
+            .collect()
+    }
+
+    /// Store the paths of [`optimize_open`](Self::optimize_open), then merge each updated
+    /// mode, in order, with an equivalent one if any (the cheaper stays).
+    pub fn apply_optimized(&mut self, problem: &Problem<S>, optimized: Vec<Optimized<S>>) {
+        let (eps_e, n_e) = (problem.params.epsilon_e, problem.params.n_e);
+        let step = self.step;
+        let mut ids = Vec::with_capacity(optimized.len());
+        for Optimized { id, path } in optimized {
+            if let Some(mode) = self.modes.iter_mut().find(|m| m.id == id) {
+                mode.update(problem, path, step, eps_e, n_e);
+                ids.push(id);
+            }
+        }
+        for id in ids {
+            let Some(i) = self.modes.iter().position(|m| m.id == id) else {
+                continue;
+            };
+            if let Some(j) = self.equivalent_to(problem, &self.modes[i], Some(i)) {
+                self.merges += 1;
+                let drop = if self.modes[i].cost < self.modes[j].cost {
+                    j
+                } else {
+                    i
+                };
+                self.modes.remove(drop);
+            }
+        }
+    }
+
+    /// One round: every unconverged mode gets one optimizer iteration (in parallel),
+    /// then merges. Returns the number of iterations run (0 when all have converged).
+    pub fn step_all(&mut self, problem: &Problem<S>, optimizer: &dyn PathOptimizer<S>) -> usize {
+        let optimized = self.optimize_open(problem, optimizer, usize::MAX);
+        let n = optimized.len();
+        self.apply_optimized(problem, optimized);
+        n
+    }
+
     /// Index of the first stored mode (other than `skip`) closer than ε to `mode`
     /// (positions of rigid bodies under [`ModeDistance::Position`], states otherwise).
     fn equivalent_to(
@@ -125,15 +245,19 @@ impl<S: StateSpace> ModeDatabase<S> {
         let eps = problem.params.epsilon;
         let kind = problem.params.equivalence;
         let by_position = problem.params.mode_distance == ModeDistance::Position;
-        self.modes.iter().enumerate().position(|(j, other)| {
-            if Some(j) == skip {
-                return false;
-            }
-            match (&mode.dense_positions, &other.dense_positions) {
-                (Some(a), Some(b)) if by_position => point_hausdorff(a, b, kind, eps) < eps,
-                _ => hausdorff(&problem.space, &mode.dense, &other.dense, kind, eps) < eps,
-            }
-        })
+        // In parallel (ordered: the first equivalent mode, as a sequential search).
+        self.modes
+            .par_iter()
+            .enumerate()
+            .position_first(|(j, other)| {
+                if Some(j) == skip {
+                    return false;
+                }
+                match (&mode.dense_positions, &other.dense_positions) {
+                    (Some(a), Some(b)) if by_position => point_hausdorff(a, b, kind, eps) < eps,
+                    _ => hausdorff(&problem.space, &mode.dense, &other.dense, kind, eps) < eps,
+                }
+            })
     }
 
     /// The stored paths, cheapest first.

@@ -65,7 +65,6 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         let mut roadmap = SparseRoadmap::new(problem);
         let mut database = ModeDatabase::new(problem);
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
-        let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x005e_ed0f_da7a_ba5e);
         let mut iterations = 0u64;
         let mut swept = false;
         let mut first_path_s = None;
@@ -97,23 +96,49 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                 if params.final_sweep {
                     let proposals = roadmap.sweep(problem);
                     note_first_path(&proposals);
-                    for path in proposals {
-                        database.propose(problem, &*self.optimizer, path);
-                    }
+                    database.propose_all(problem, &*self.optimizer, proposals);
                 }
             }
             if roadmap_done && database.all_converged() {
                 break Termination::Converged;
             }
-            if !roadmap_done {
-                let outcome = roadmap.step(problem, &mut sample_rng);
-                note_first_path(&outcome.proposals);
-                for path in outcome.proposals {
-                    database.propose(problem, &*self.optimizer, path);
+            // One round: every open mode gets an optimizer iteration (in parallel) while
+            // the roadmap draws as many samples (at least one while it grows), so that
+            // the roadmap and the database advance together as in the paper's loop. A
+            // round's size depends on counts only, never on timing: the result is the
+            // same at any number of threads.
+            let budget = params
+                .max_iterations
+                .map_or(usize::MAX, |cap| (cap - iterations) as usize);
+            let steps = database.open_count().min(budget);
+            let samples = if roadmap_done {
+                0
+            } else {
+                steps.max(1).min(budget)
+            };
+            let optimizer = &*self.optimizer;
+            let grow = |roadmap: &mut SparseRoadmap<S>, rng: &mut PlannerRng| {
+                let mut proposals = Vec::new();
+                let mut drawn = 0;
+                while drawn < samples && !roadmap.converged() {
+                    proposals.extend(roadmap.step(problem, rng).proposals);
+                    drawn += 1;
                 }
-            }
-            database.step(problem, &*self.optimizer, &mut pick_rng);
-            iterations += 1;
+                (proposals, drawn)
+            };
+            let ((proposals, drawn), optimized) = if steps == 0 {
+                (grow(&mut roadmap, &mut sample_rng), Vec::new())
+            } else {
+                let db = &database;
+                rayon::join(
+                    || grow(&mut roadmap, &mut sample_rng),
+                    || db.optimize_open(problem, optimizer, steps),
+                )
+            };
+            note_first_path(&proposals);
+            database.apply_optimized(problem, optimized);
+            database.propose_all(problem, optimizer, proposals);
+            iterations += drawn.max(steps) as u64;
         };
         let mut modes = database.into_modes();
         if let (Some(ratio), Some(best)) = (params.max_cost_ratio, modes.first()) {

@@ -7,7 +7,7 @@ mod mode;
 mod mode_set;
 mod termination;
 
-pub use database::ModeDatabase;
+pub use database::{ModeDatabase, Optimized};
 pub use estimator::Estimator;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
 pub(crate) use hausdorff::{point_hausdorff, positions};

@@ -4,6 +4,7 @@ use super::{Rule, UnionFind};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use petgraph::graph::{NodeIndex, UnGraph};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 
@@ -236,12 +237,17 @@ impl<S: StateSpace> SparseRoadmap<S> {
 
     /// Guards within Δ of `q` with a free segment to it, nearest first.
     fn visible_guards(&self, problem: &Problem<S>, q: &S::State) -> Vec<(NodeIndex, f64)> {
+        // Distances to every vertex dominate a sample on the surfaces: computed in
+        // parallel chunks (in vertex order, so the result is the sequential one).
         let mut near: Vec<(NodeIndex, f64)> = self
             .graph
-            .node_indices()
-            .filter_map(|v| {
-                let d = problem.space.distance(q, &self.graph[v]);
-                (d < self.delta).then_some((v, d))
+            .raw_nodes()
+            .par_iter()
+            .with_min_len(64)
+            .enumerate()
+            .filter_map(|(i, node)| {
+                let d = problem.space.distance(q, &node.weight);
+                (d < self.delta).then_some((NodeIndex::new(i), d))
             })
             .collect();
         near.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
