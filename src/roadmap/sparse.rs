@@ -8,6 +8,9 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 
+/// Roadmaps with at least this many vertices scan them for visible guards in parallel.
+const PARALLEL_SCAN: usize = 1024;
+
 /// Size of a roadmap, as reported in results.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RoadmapStats {
@@ -237,19 +240,24 @@ impl<S: StateSpace> SparseRoadmap<S> {
 
     /// Guards within Δ of `q` with a free segment to it, nearest first.
     fn visible_guards(&self, problem: &Problem<S>, q: &S::State) -> Vec<(NodeIndex, f64)> {
-        // Distances to every vertex dominate a sample on the surfaces: computed in
-        // parallel chunks (in vertex order, so the result is the sequential one).
-        let mut near: Vec<(NodeIndex, f64)> = self
-            .graph
-            .raw_nodes()
-            .par_iter()
-            .with_min_len(64)
-            .enumerate()
-            .filter_map(|(i, node)| {
-                let d = problem.space.distance(q, &node.weight);
-                (d < self.delta).then_some((NodeIndex::new(i), d))
-            })
-            .collect();
+        // Distances to every vertex dominate a sample once the roadmap is large: then
+        // they are computed in parallel chunks (in vertex order, so the result is the
+        // sequential one). Below that, waking the worker threads costs more.
+        let nodes = self.graph.raw_nodes();
+        let near_guard = |(i, node): (usize, &petgraph::graph::Node<S::State>)| {
+            let d = problem.space.distance(q, &node.weight);
+            (d < self.delta).then_some((NodeIndex::new(i), d))
+        };
+        let mut near: Vec<(NodeIndex, f64)> = if nodes.len() >= PARALLEL_SCAN {
+            nodes
+                .par_iter()
+                .with_min_len(PARALLEL_SCAN / 2)
+                .enumerate()
+                .filter_map(near_guard)
+                .collect()
+        } else {
+            nodes.iter().enumerate().filter_map(near_guard).collect()
+        };
         near.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
         // The rules only need the two nearest visible guards and one visible guard per
         // component: once two are known, skip the motion check for guards whose

@@ -117,6 +117,18 @@ pub(crate) fn wrap_pi(a: f64) -> f64 {
     if (-PI..PI).contains(&a) {
         return a;
     }
+    // The difference of two wrapped angles is within one turn: no `fmod` needed.
+    if (PI..3.0 * PI).contains(&a) {
+        let w = a - TAU;
+        if (-PI..PI).contains(&w) {
+            return w;
+        }
+    } else if (-3.0 * PI..-PI).contains(&a) {
+        let w = a + TAU;
+        if (-PI..PI).contains(&w) {
+            return w;
+        }
+    }
     let w = (a + PI).rem_euclid(TAU) - PI;
     if (-PI..PI).contains(&w) { w } else { -PI }
 }
@@ -152,7 +164,10 @@ impl StateSpace for Se2 {
 
     fn distance(&self, a: &Se2State, b: &Se2State) -> f64 {
         let turn = wrap_pi(b[2] - a[2]).abs();
-        (a[0] - b[0]).hypot(a[1] - b[1]) + self.rotation_weight * turn
+        // Not `hypot`: libm's is exact but ~10× slower, and distances are the hot path
+        // (the roadmap's nearest-guard scan).
+        let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+        (dx * dx + dy * dy).sqrt() + self.rotation_weight * turn
     }
 
     fn interpolate(&self, a: &Se2State, b: &Se2State, t: f64) -> Se2State {

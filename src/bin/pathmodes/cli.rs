@@ -44,6 +44,10 @@ pub struct RunArgs {
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Worker threads (default: all cores, or `RAYON_NUM_THREADS`); the modes found do
+    /// not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
 /// `pathmodes bench ...`.
@@ -51,6 +55,35 @@ pub struct RunArgs {
 pub enum BenchCommand {
     /// Run the paper's four surfaces and print its table beside ours.
     Paper(BenchPaperArgs),
+    /// Time the sparse roadmap alone to M consecutive failures, the first path
+    /// (RRT-Connect) and its simplified length, for comparisons with other planners.
+    Roadmap(BenchRoadmapArgs),
+}
+
+/// `pathmodes bench roadmap`.
+#[derive(Debug, clap::Args)]
+pub struct BenchRoadmapArgs {
+    /// Problem file (TOML).
+    pub file: PathBuf,
+    /// M: consecutive failures that end the roadmap (overrides the file's).
+    #[arg(long)]
+    pub max_failures: Option<u64>,
+    /// Wall-clock limit per roadmap and per first-path search, in seconds (overrides the
+    /// file's).
+    #[arg(long)]
+    pub time_limit: Option<f64>,
+    /// Runs (seeds `seed`, `seed + 1`, ...); medians are reported.
+    #[arg(long, default_value_t = 5)]
+    pub runs: u32,
+    /// First seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Write the figures as JSON to this file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
 /// `pathmodes bench paper`.
@@ -66,6 +99,10 @@ pub struct BenchPaperArgs {
     /// Write the table as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Worker threads (default: all cores, or `RAYON_NUM_THREADS`); the modes found do
+    /// not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
 #[cfg(test)]
@@ -104,6 +141,36 @@ mod tests {
             panic!("expected bench paper")
         };
         assert_eq!(args.runs, 10);
+    }
+
+    #[test]
+    fn parses_bench_roadmap_and_threads() {
+        let cli = Cli::try_parse_from([
+            "pathmodes",
+            "bench",
+            "roadmap",
+            "w.toml",
+            "--max-failures",
+            "1000",
+            "--runs",
+            "3",
+            "--threads",
+            "2",
+        ])
+        .unwrap();
+        let Some(Command::Bench {
+            which: BenchCommand::Roadmap(args),
+        }) = cli.command
+        else {
+            panic!("expected bench roadmap")
+        };
+        assert_eq!(args.max_failures, Some(1000));
+        assert_eq!((args.runs, args.seed, args.threads), (3, 1, Some(2)));
+        let cli = Cli::try_parse_from(["pathmodes", "run", "w.toml", "--threads", "1"]).unwrap();
+        let Some(Command::Run(args)) = cli.command else {
+            panic!("expected run")
+        };
+        assert_eq!(args.threads, Some(1));
     }
 
     #[test]
