@@ -1,7 +1,8 @@
 //! `pathmodes bench roadmap FILE`: the parts of a run that other planners also do, timed
 //! apart — the sparse roadmap alone until M consecutive failures, the time to a first
-//! path (RRT-Connect, the estimator's seed planner), and that path's length once
-//! simplified — for side-by-side comparisons (`benches/peers/`).
+//! path (RRT-Connect, the estimator's seed planner) and that path's length once
+//! simplified — and then a whole run of the estimator for the shortest mode, for
+//! side-by-side comparisons (`benches/peers/`).
 
 use crate::cli::BenchRoadmapArgs;
 use anyhow::Context;
@@ -11,7 +12,7 @@ use pathmodes::planners::RrtConnect;
 use pathmodes::prelude::*;
 use pathmodes::roadmap::SparseRoadmap;
 use pathmodes::space::PlannerRng;
-use pathmodes::{Problem, with_problem};
+use pathmodes::{Estimator, Problem, with_problem};
 use rand::SeedableRng;
 use serde::Serialize;
 use std::time::Instant;
@@ -30,6 +31,12 @@ struct RunFigures {
     first_path_s: Option<f64>,
     /// Length of that path after simplification.
     length: Option<f64>,
+    /// Seconds of a whole estimator run (same M).
+    estimate_s: f64,
+    /// Modes it found.
+    modes: usize,
+    /// Length of its shortest mode.
+    best_mode_length: Option<f64>,
 }
 
 /// Medians over the runs.
@@ -39,6 +46,8 @@ struct Medians {
     vertices: f64,
     first_path_s: Option<f64>,
     length: Option<f64>,
+    estimate_s: f64,
+    best_mode_length: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -64,7 +73,7 @@ pub fn bench_roadmap(args: BenchRoadmapArgs) -> anyhow::Result<()> {
         params.time_limit = Some(t);
     }
     params.validate()?;
-    let report = with_problem!(&loaded.problem, p => measure(p, &args));
+    let report = with_problem!(&mut loaded.problem, p => measure(p, &args));
     println!(
         "{}: M = {}, Δ = {:.4}; medians of {} runs: roadmap {:.4} s, {} vertices; first path {} s, length {}",
         report.problem,
@@ -89,13 +98,13 @@ pub fn bench_roadmap(args: BenchRoadmapArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn measure<S: StateSpace>(p: &Problem<S>, args: &BenchRoadmapArgs) -> Report {
+fn measure<S: StateSpace>(p: &mut Problem<S>, args: &BenchRoadmapArgs) -> Report {
     let runs: Vec<RunFigures> = (0..u64::from(args.runs))
         .map(|k| {
             let seed = args.seed + k;
             let figures = run_once(p, seed);
             eprintln!(
-                "{} seed {seed}: roadmap {:.4} s ({} vertices{}), first path {:?} s, length {:?}",
+                "{} seed {seed}: roadmap {:.4} s ({} vertices{}), first path {:?} s, length {:?}; estimate {:.3} s, {} modes, shortest {:?}",
                 p.name,
                 figures.roadmap_s,
                 figures.vertices,
@@ -105,7 +114,10 @@ fn measure<S: StateSpace>(p: &Problem<S>, args: &BenchRoadmapArgs) -> Report {
                     ", time limit"
                 },
                 figures.first_path_s,
-                figures.length
+                figures.length,
+                figures.estimate_s,
+                figures.modes,
+                figures.best_mode_length
             );
             figures
         })
@@ -122,12 +134,14 @@ fn measure<S: StateSpace>(p: &Problem<S>, args: &BenchRoadmapArgs) -> Report {
             vertices: pick(|r| Some(r.vertices as f64)).unwrap_or(f64::NAN),
             first_path_s: pick(|r| r.first_path_s),
             length: pick(|r| r.length),
+            estimate_s: pick(|r| Some(r.estimate_s)).unwrap_or(f64::NAN),
+            best_mode_length: pick(|r| r.best_mode_length),
         },
         runs,
     }
 }
 
-fn run_once<S: StateSpace>(p: &Problem<S>, seed: u64) -> RunFigures {
+fn run_once<S: StateSpace>(p: &mut Problem<S>, seed: u64) -> RunFigures {
     let limit = p.params.time_limit.unwrap_or(f64::INFINITY);
     let started = Instant::now();
     let mut roadmap = SparseRoadmap::new(p);
@@ -145,7 +159,12 @@ fn run_once<S: StateSpace>(p: &Problem<S>, seed: u64) -> RunFigures {
     let started = Instant::now();
     let path = rrt.plan(p, &mut PlannerRng::seed_from_u64(seed));
     let first_path_s = path.as_ref().map(|_| started.elapsed().as_secs_f64());
+    p.params.seed = seed;
+    let estimate = Estimator::new(p).run();
     RunFigures {
+        estimate_s: estimate.time_s,
+        modes: estimate.modes.len(),
+        best_mode_length: estimate.modes.first().map(|m| m.cost),
         seed,
         roadmap_s,
         roadmap_converged: roadmap.converged(),
