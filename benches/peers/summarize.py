@@ -77,7 +77,7 @@ def main():
 
     print(
         f"{'problem':<8}{'planner':<11}{'roadmap s':>11}{'vertices':>10}{'first path s':>14}"
-        f"{'length':>9} | ours/theirs: {'roadmap':>8}{'vertices':>9}{'first':>8}{'length':>8}"
+        f"{'length':>9} | ours/theirs: {'roadmap':>9}{'vertices':>10}{'first path':>12}{'length':>9}"
     )
     for row in rows:
         mine = next(r for r in rows if r["problem"] == row["problem"] and r["planner"] == "pathmodes")
@@ -86,10 +86,10 @@ def main():
             f"{row['problem']:<8}{row['planner']:<11}{cell(row['time_s']):>11}"
             f"{cell(row['vertices']):>10}{cell(row['first_path_s']):>14}{cell(row['length']):>9} | "
             + (
-                f"{'':13}{ratio(mine['time_s'], row['time_s']):>8}"
-                f"{ratio(mine['vertices'], row['vertices']):>9}"
-                f"{ratio(mine['first_path_s'], row['first_path_s']):>8}"
-                f"{ratio(mine['length'], row['length']):>8}"
+                f"{'':13}{ratio(mine['time_s'], row['time_s']):>9}"
+                f"{ratio(mine['vertices'], row['vertices']):>10}"
+                f"{ratio(mine['first_path_s'], row['first_path_s']):>12}"
+                f"{ratio(mine['length'], row['length']):>9}"
                 if theirs
                 else ""
             )
