@@ -39,10 +39,9 @@ fn bench_spaces(c: &mut Criterion) {
                 .collect();
             interpolate.bench_function(BenchmarkId::from_parameter(p.space.kind()), |b| {
                 b.iter(|| {
-                    pairs
-                        .iter()
-                        .map(|(x, y)| p.space.interpolate(black_box(x), y, 0.37))
-                        .last()
+                    for (x, y) in &pairs {
+                        black_box(p.space.interpolate(black_box(x), y, 0.37));
+                    }
                 })
             });
         });
