@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// What [`Estimator::with_progress`] calls once per iteration.
-type ProgressObserver<'a> = Box<dyn Fn(&Progress) + 'a>;
+type ProgressObserver<'a> = Box<dyn Fn(&Progress) + Send + Sync + 'a>;
 
 /// Runs multi-mode estimation on a problem.
 ///
@@ -64,7 +64,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
 
     /// Call `observer` once per iteration with a snapshot of the run (for progress bars;
     /// it should return quickly, e.g. by rate-limiting what it draws).
-    pub fn with_progress(mut self, observer: impl Fn(&Progress) + 'a) -> Self {
+    pub fn with_progress(mut self, observer: impl Fn(&Progress) + Send + Sync + 'a) -> Self {
         self.progress = Some(Box::new(observer));
         self
     }
@@ -77,7 +77,6 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         let mut roadmap = SparseRoadmap::new(problem);
         let mut database = ModeDatabase::new(problem);
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
-        let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x005e_ed0f_da7a_ba5e);
         let mut iterations = 0u64;
         let mut swept = false;
         let mut first_path_s = None;
@@ -109,14 +108,17 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                 if params.final_sweep {
                     // Each vertex costs two A* searches and an optimizer iteration; on a
                     // big roadmap the whole sweep takes long, so the stop conditions are
-                    // polled between vertices.
-                    let stopped = (0..roadmap.stats().vertices).find_map(|v| {
+                    // polled between batches of vertices (proposed in parallel).
+                    const BATCH: usize = 16;
+                    let vertices = roadmap.stats().vertices;
+                    let stopped = (0..vertices).step_by(BATCH).find_map(|first| {
                         let stop = self.stop_condition(started, iterations);
-                        if stop.is_none()
-                            && let Some(path) = roadmap.sweep_through(problem, v)
-                        {
-                            note_first_path(std::slice::from_ref(&path));
-                            database.propose(problem, &*self.optimizer, path);
+                        if stop.is_none() {
+                            let proposals: Vec<_> = (first..(first + BATCH).min(vertices))
+                                .filter_map(|v| roadmap.sweep_through(problem, v))
+                                .collect();
+                            note_first_path(&proposals);
+                            database.propose_all(problem, &*self.optimizer, proposals);
                         }
                         stop
                     });
@@ -128,15 +130,48 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             if roadmap_done && database.all_converged() {
                 break Termination::Converged;
             }
-            if !roadmap_done {
-                let outcome = roadmap.step(problem, &mut sample_rng);
-                note_first_path(&outcome.proposals);
-                for path in outcome.proposals {
-                    database.propose(problem, &*self.optimizer, path);
+            // One round: every open mode gets an optimizer iteration (in parallel) while
+            // the roadmap draws as many samples (at least one while it grows), so that
+            // the roadmap and the database advance together as in the paper's loop. A
+            // round's size depends on counts only, never on timing: the result is the
+            // same at any number of threads.
+            let budget = params
+                .max_iterations
+                .map_or(usize::MAX, |cap| (cap - iterations) as usize);
+            let steps = database.open_count().min(budget);
+            let samples = if roadmap_done {
+                0
+            } else {
+                steps.max(1).min(budget)
+            };
+            let optimizer = &*self.optimizer;
+            let grow = |roadmap: &mut SparseRoadmap<S>, rng: &mut PlannerRng| {
+                let mut proposals = Vec::new();
+                let mut drawn = 0;
+                // Stop conditions are polled per sample: a round on a slow roadmap must not
+                // delay an interrupt.
+                while drawn < samples
+                    && !roadmap.converged()
+                    && self.stop_condition(started, iterations).is_none()
+                {
+                    proposals.extend(roadmap.step(problem, rng).proposals);
+                    drawn += 1;
                 }
-            }
-            database.step(problem, &*self.optimizer, &mut pick_rng);
-            iterations += 1;
+                (proposals, drawn)
+            };
+            let ((proposals, drawn), optimized) = if steps == 0 {
+                (grow(&mut roadmap, &mut sample_rng), Vec::new())
+            } else {
+                let db = &database;
+                rayon::join(
+                    || grow(&mut roadmap, &mut sample_rng),
+                    || db.optimize_open(problem, optimizer, steps),
+                )
+            };
+            note_first_path(&proposals);
+            database.apply_optimized(problem, optimized);
+            database.propose_all(problem, optimizer, proposals);
+            iterations += drawn.max(steps) as u64;
             if let Some(observe) = &self.progress {
                 observe(&snapshot(&roadmap, &database, iterations, started));
             }

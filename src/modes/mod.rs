@@ -12,7 +12,7 @@ mod synthetic;
 mod termination;
 
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
-pub use database::ModeDatabase;
+pub use database::{ModeDatabase, Optimized};
 pub use estimator::Estimator;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
 pub(crate) use hausdorff::{point_hausdorff, positions};

@@ -2,7 +2,7 @@
 //! `--quiet`.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::cell::Cell;
+use std::sync::Mutex;
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
@@ -14,7 +14,7 @@ const REFRESH: Duration = Duration::from_millis(50);
 /// that lines and bar do not garble each other.
 pub struct Bars {
     bar: ProgressBar,
-    last: Cell<Option<Instant>>,
+    last: Mutex<Option<Instant>>,
 }
 
 impl Bars {
@@ -33,7 +33,7 @@ impl Bars {
         bar.set_style(style.progress_chars("=> "));
         Self {
             bar,
-            last: Cell::new(None),
+            last: Mutex::new(None),
         }
     }
 
@@ -41,7 +41,7 @@ impl Bars {
     pub fn start(&self, prefix: impl Into<String>) {
         self.bar.set_prefix(prefix.into());
         self.bar.set_position(0);
-        self.last.set(None);
+        *self.last.lock().unwrap_or_else(|e| e.into_inner()) = None;
     }
 
     /// Show `position` of `length` and a message, at most every [`REFRESH`]; `message` is
@@ -51,10 +51,11 @@ impl Bars {
             return;
         }
         let now = Instant::now();
-        if self.last.get().is_some_and(|t| now - t < REFRESH) {
+        let mut last = self.last.lock().unwrap_or_else(|e| e.into_inner());
+        if last.is_some_and(|t| now - t < REFRESH) {
             return;
         }
-        self.last.set(Some(now));
+        *last = Some(now);
         self.bar.set_length(length);
         self.bar.set_position(position);
         self.bar.set_message(message());

@@ -4,8 +4,10 @@ mod bench_paper;
 mod compress;
 mod export;
 mod render;
+mod bench_roadmap;
 mod report;
 mod run;
+mod threads;
 mod verify;
 
 use crate::cli::{BenchCommand, Cli, Command};
@@ -15,13 +17,25 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     let quiet = cli.quiet;
     match cli.command {
         None => run::demo(quiet),
-        Some(Command::Run(args)) => run::run(args, quiet),
+        Some(Command::Run(args)) => {
+            threads::use_threads(args.threads)?;
+            run::run(args, quiet)
+        }
         Some(Command::Verify(args)) => verify::verify(args),
         Some(Command::Export(args)) => export::export(args),
         Some(Command::Compress(args)) => compress::compress(args),
         Some(Command::Render(args)) => render::render(args),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
-        }) => bench_paper::bench_paper(args, quiet),
+        }) => {
+            threads::use_threads(args.threads)?;
+            bench_paper::bench_paper(args, quiet)
+        }
+        Some(Command::Bench {
+            which: BenchCommand::Roadmap(args),
+        }) => {
+            threads::use_threads(args.threads)?;
+            bench_roadmap::bench_roadmap(args)
+        }
     }
 }
