@@ -1,12 +1,14 @@
 //! Reading problem files and writing results.
 
 mod atomic;
+mod moveit_request;
 mod moveit_scene;
 mod problem_file;
 mod scene;
 
 pub(crate) use atomic::read_text;
 pub use atomic::write_atomic;
+pub use moveit_request::{MotionPlanRequest, load_moveit_request, parse_moveit_request};
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use problem_file::{
     AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,
