@@ -2,7 +2,8 @@
 <!-- A six-joint arm built from cylinders and boxes (no meshes): a yaw joint on a column,
      shoulder and elbow pitch joints, and a roll-pitch-roll wrist. At q = 0 the arm points
      straight up. Shoulder at z = 0.3 m; upper arm 0.4 m, forearm 0.35 m, wrist to tool
-     0.15 m. The tool link is the end effector of the "arm" group. -->
+     0.15 m. The tool link is the end effector of the "arm" group; a sliding finger
+     (finger_joint) is a movable joint outside it. -->
 <robot name="arm6">
   <link name="base_link">
     <collision>
@@ -93,4 +94,19 @@
     <origin xyz="0 0 0.03" rpy="0 0 0"/>
   </joint>
   <link name="tool"/>
+  <!-- A gripper finger that slides sideways off the flange: a movable joint outside the
+       "arm" group, held where the problem says (0 = closed against the tool axis). -->
+  <joint name="finger_joint" type="prismatic">
+    <parent link="flange"/>
+    <child link="finger"/>
+    <origin xyz="0 0 0.03" rpy="0 0 0"/>
+    <axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.04" effort="5" velocity="0.1"/>
+  </joint>
+  <link name="finger">
+    <collision>
+      <origin xyz="0.015 0 0.025" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.02 0.05"/></geometry>
+    </collision>
+  </link>
 </robot>
