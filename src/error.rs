@@ -92,6 +92,60 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// A robot description (URDF/SRDF) refers to a link that does not exist.
+    #[error("robot {robot:?}: {referrer} names link {link:?}, which is not defined")]
+    MissingLink {
+        /// The robot's name.
+        robot: String,
+        /// Who names it (e.g. "joint \"panda_joint1\" (child)" or "SRDF group \"arm\"").
+        referrer: String,
+        /// The missing link.
+        link: String,
+    },
+    /// A robot description (URDF/SRDF, a mimic tag, a planning group) refers to a joint
+    /// that does not exist (or cannot be used there).
+    #[error("robot {robot:?}: {referrer} names joint {joint:?}, {problem}")]
+    BadJointReference {
+        /// The robot's name.
+        robot: String,
+        /// Who names it.
+        referrer: String,
+        /// The joint named.
+        joint: String,
+        /// What is wrong with it (e.g. "which is not defined").
+        problem: String,
+    },
+    /// The joints of a URDF do not form one tree.
+    #[error("robot {robot:?}: the links do not form a tree: {message}")]
+    KinematicTree {
+        /// The robot's name.
+        robot: String,
+        /// What is wrong: a cycle, several roots, a link with two parents.
+        message: String,
+        /// The links involved (the cycle, the roots, the link with two parents).
+        links: Vec<String>,
+    },
+    /// A joint of a type the planner does not support (floating, planar, spherical) or
+    /// with unusable numbers (limits, axis).
+    #[error("robot {robot:?}: joint {joint:?}: {message}")]
+    BadJoint {
+        /// The robot's name.
+        robot: String,
+        /// The joint.
+        joint: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A named planning group does not exist.
+    #[error("robot {robot:?}: no planning group {group:?}; groups: {known}")]
+    UnknownGroup {
+        /// The robot's name.
+        robot: String,
+        /// The group asked for.
+        group: String,
+        /// The groups that exist.
+        known: String,
+    },
 }
 
 /// `Result` with the crate's [`Error`].

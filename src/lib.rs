@@ -8,6 +8,7 @@ pub mod modes;
 pub mod optimize;
 pub mod problem;
 pub mod roadmap;
+pub mod robot;
 pub mod space;
 pub mod validity;
 

@@ -153,6 +153,13 @@ impl World {
         found
     }
 
+    /// Whether some obstacle's bounding box overlaps `aabb` (a cheap conservative
+    /// pre-check before exact tests).
+    #[inline]
+    pub(crate) fn touches_box(&self, aabb: &Aabb) -> bool {
+        self.broad_phase.any(aabb, |_| true)
+    }
+
     /// The index of an obstacle that the moving shape of `sweep` touches at some time in
     /// `[0, 1]`, if any.
     ///

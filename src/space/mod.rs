@@ -1,5 +1,6 @@
 //! State spaces: the [`StateSpace`] trait and its implementations.
 
+mod arm;
 mod se2;
 mod se3;
 mod state_space;
@@ -7,6 +8,7 @@ pub mod surface;
 
 pub mod sanity;
 
+pub use arm::{Arm, ArmState};
 pub use se2::{Se2, Se2State};
 pub use se3::{Se3, Se3State};
 pub use state_space::{PlannerRng, StateSpace};

@@ -1,5 +1,6 @@
 //! State validity (is this state free?) and motion validity (is this segment free?).
 
+mod arm;
 mod continuous;
 mod motion;
 mod motion_check;
@@ -7,6 +8,7 @@ mod obstacles;
 mod rigid;
 mod state;
 
+pub use arm::ArmValidity;
 pub use continuous::ContinuousMotion;
 pub use motion::MotionValidator;
 pub use motion_check::MotionValidity;

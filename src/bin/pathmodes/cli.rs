@@ -18,6 +18,9 @@ pub struct Cli {
 pub enum Command {
     /// Estimate the modes of a problem file and print them.
     Run(RunArgs),
+    /// Show a URDF robot: links, joints, limits, collision geometry; with `--q`, the
+    /// world pose of every link.
+    Inspect(InspectArgs),
     /// Benchmarks.
     Bench {
         /// Which benchmark.
@@ -44,6 +47,20 @@ pub struct RunArgs {
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+}
+
+/// `pathmodes inspect`.
+#[derive(Debug, clap::Args)]
+pub struct InspectArgs {
+    /// The robot (URDF file).
+    pub urdf: PathBuf,
+    /// Joint values, comma-separated, one per movable joint (revolute, continuous,
+    /// prismatic; not fixed, not mimic) in URDF file order, the order `inspect` lists.
+    #[arg(long, allow_hyphen_values = true)]
+    pub q: Option<String>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `pathmodes bench ...`.
@@ -104,6 +121,18 @@ mod tests {
             panic!("expected bench paper")
         };
         assert_eq!(args.runs, 10);
+    }
+
+    #[test]
+    fn parses_inspect_with_negative_q() {
+        let cli =
+            Cli::try_parse_from(["pathmodes", "inspect", "r.urdf", "--q", "-0.5,1", "--json"])
+                .unwrap();
+        let Some(Command::Inspect(args)) = cli.command else {
+            panic!("expected inspect")
+        };
+        assert_eq!(args.q.as_deref(), Some("-0.5,1"));
+        assert!(args.json);
     }
 
     #[test]

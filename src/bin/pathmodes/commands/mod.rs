@@ -1,6 +1,7 @@
 //! One file per subcommand.
 
 mod bench_paper;
+mod inspect;
 mod report;
 mod run;
 
@@ -11,6 +12,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         None => run::demo(),
         Some(Command::Run(args)) => run::run(args),
+        Some(Command::Inspect(args)) => inspect::inspect(args),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
         }) => bench_paper::bench_paper(args),

@@ -1,0 +1,197 @@
+//! Building parry shapes for the `<collision>` elements of a robot's links.
+
+use super::model::{LinkGeometry, Robot};
+use crate::collision::mesh::load_mesh;
+use crate::error::{Error, Result};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use parry3d::math::{Pose, Rotation, Vector};
+use parry3d::shape::SharedShape;
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+/// How a robot's links are represented for collision checking.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CollisionModel {
+    /// The URDF's `<collision>` geometry. Meshes become their **convex hull** (one per
+    /// mesh file) unless `exact`, which keeps the triangle mesh: hulls are faster and a
+    /// little conservative (they fill concave parts), meshes are exact on the surface
+    /// but do not detect a shape wholly inside them.
+    Meshes {
+        /// Keep triangle meshes instead of their convex hulls.
+        exact: bool,
+    },
+    /// Collision spheres (a `*_spherized.urdf`): a fast, conservative approximation.
+    Spheres,
+}
+
+impl Default for CollisionModel {
+    fn default() -> Self {
+        CollisionModel::Meshes { exact: false }
+    }
+}
+
+impl CollisionModel {
+    /// `"meshes"` (convex hulls), `"exact-meshes"` or `"spheres"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CollisionModel::Meshes { exact: false } => "meshes",
+            CollisionModel::Meshes { exact: true } => "exact-meshes",
+            CollisionModel::Spheres => "spheres",
+        }
+    }
+}
+
+/// One collision shape of a link, in parry's `f32` types.
+#[derive(Clone)]
+pub struct LinkShape {
+    /// Index of the link it belongs to.
+    pub link: usize,
+    /// `"box"`, `"cylinder"`, `"sphere"`, `"capsule"`, `"convex hull"` or `"mesh"`.
+    pub kind: &'static str,
+    /// The shape, in its own frame.
+    pub shape: SharedShape,
+    /// Pose of the shape's frame in the link frame (with the Y→Z turn of cylinders).
+    pub local: Pose,
+    /// Centre of the shape's bounding sphere, in the shape's frame.
+    pub center: Vector,
+    /// Radius of the shape's bounding sphere.
+    pub radius: f32,
+    /// Whether the shape is a ball (its bounding sphere is the shape itself).
+    pub is_ball: bool,
+}
+
+impl std::fmt::Debug for LinkShape {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LinkShape")
+            .field("link", &self.link)
+            .field("kind", &self.kind)
+            .field("radius", &self.radius)
+            .finish_non_exhaustive()
+    }
+}
+
+/// The parry pose of an `f64` isometry.
+pub fn pose_to_parry(p: &Isometry3<f64>) -> Pose {
+    let t = p.translation.vector;
+    let q = p.rotation.coords;
+    Pose::from_parts(
+        Vector::new(t.x as f32, t.y as f32, t.z as f32),
+        Rotation::from_xyzw(q.x as f32, q.y as f32, q.z as f32, q.w as f32).normalize(),
+    )
+}
+
+/// Build the shapes of every `<collision>` element of `geometry`'s links, attached to the
+/// links of `robot` with the same names (usually `geometry` is `robot`; for the spherized
+/// model it is the spherized URDF). Meshes are loaded once per file and scale.
+pub(crate) fn build_link_shapes(
+    robot: &Robot,
+    geometry: &Robot,
+    model: CollisionModel,
+) -> Result<Vec<LinkShape>> {
+    let mut cache: HashMap<(PathBuf, [u64; 3]), SharedShape> = HashMap::new();
+    let mut shapes = Vec::new();
+    for source in geometry.links() {
+        if source.collisions.is_empty() {
+            continue;
+        }
+        let link = robot
+            .link_index(&source.name)
+            .ok_or_else(|| Error::MissingLink {
+                robot: robot.name().into(),
+                referrer: format!("the collision model ({:?})", geometry.name()),
+                link: source.name.clone(),
+            })?;
+        for c in &source.collisions {
+            let what = format!("link {:?} collision {:?}", source.name, c.geometry.kind());
+            let bad = |message: String| Error::Shape {
+                what: what.clone(),
+                message,
+            };
+            let positive = |name: &str, v: f64| {
+                if v.is_finite() && v > 0.0 {
+                    Ok(v as f32)
+                } else {
+                    Err(bad(format!("{name} must be a positive number, got {v}")))
+                }
+            };
+            let mut frame = c.origin;
+            let (shape, kind) = match &c.geometry {
+                LinkGeometry::Box { size } => (
+                    SharedShape::cuboid(
+                        positive("size x", size[0])? / 2.0,
+                        positive("size y", size[1])? / 2.0,
+                        positive("size z", size[2])? / 2.0,
+                    ),
+                    "box",
+                ),
+                LinkGeometry::Sphere { radius } => {
+                    (SharedShape::ball(positive("radius", *radius)?), "sphere")
+                }
+                LinkGeometry::Capsule { radius, length } => {
+                    let r = positive("radius", *radius)?;
+                    let h = if length.is_finite() && *length >= 0.0 {
+                        *length as f32 / 2.0
+                    } else {
+                        return Err(bad(format!("length must be ≥ 0, got {length}")));
+                    };
+                    (SharedShape::capsule_z(h, r), "capsule")
+                }
+                LinkGeometry::Cylinder { radius, length } => {
+                    let r = positive("radius", *radius)?;
+                    let h = positive("length", *length)? / 2.0;
+                    // parry's cylinders stand on Y; URDF's on Z.
+                    frame *= UnitQuaternion::from_axis_angle(
+                        &Vector3::x_axis(),
+                        std::f64::consts::FRAC_PI_2,
+                    );
+                    (SharedShape::cylinder(h, r), "cylinder")
+                }
+                LinkGeometry::Mesh { path, scale, .. } => {
+                    let key = (path.clone(), scale.map(f64::to_bits));
+                    let kind = if matches!(model, CollisionModel::Meshes { exact: true }) {
+                        "mesh"
+                    } else {
+                        "convex hull"
+                    };
+                    let shape = match cache.get(&key) {
+                        Some(s) => s.clone(),
+                        None => {
+                            let s = mesh_shape(path, *scale, kind == "mesh")?;
+                            cache.insert(key, s.clone());
+                            s
+                        }
+                    };
+                    (shape, kind)
+                }
+            };
+            let sphere = shape.compute_local_bounding_sphere();
+            shapes.push(LinkShape {
+                link,
+                kind,
+                is_ball: shape.as_ball().is_some(),
+                shape,
+                local: pose_to_parry(&frame),
+                center: sphere.center,
+                radius: sphere.radius,
+            });
+        }
+    }
+    Ok(shapes)
+}
+
+fn mesh_shape(path: &std::path::Path, scale: [f64; 3], exact: bool) -> Result<SharedShape> {
+    let mesh = load_mesh(path, scale)?;
+    if exact {
+        return SharedShape::trimesh(mesh.vertices, mesh.triangles).map_err(|e| Error::Mesh {
+            path: path.to_path_buf(),
+            message: format!("not a usable triangle mesh: {e}"),
+        });
+    }
+    SharedShape::convex_hull(&mesh.vertices).ok_or_else(|| Error::Mesh {
+        path: path.to_path_buf(),
+        message: format!(
+            "the {} vertices have no convex hull (all on one line, or degenerate)",
+            mesh.vertices.len()
+        ),
+    })
+}

@@ -1,0 +1,313 @@
+//! [`Arm`]: the joint space of a planning group of a URDF robot.
+
+use crate::error::{Error, Result};
+use crate::robot::{ArmGroup, JointKind, Robot, forward_kinematics_into};
+use crate::space::se2::{check_coordinates, wrap_pi};
+use crate::space::{PlannerRng, StateSpace};
+use nalgebra::Isometry3;
+use rand::RngExt;
+use std::cell::RefCell;
+use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
+
+/// An arm state: one value per joint of the group, in the group's order.
+pub type ArmState = Vec<f64>;
+
+/// Joint vectors of a planning group, within the joints' limits.
+///
+/// Revolute and prismatic joints keep their URDF limits; continuous joints range over
+/// `[-π, π)` and wrap, so that distance and interpolation go the short way round.
+/// Distance is weighted Euclidean, `sqrt(Σ (wᵢ·Δᵢ)²)` (all weights 1 unless set).
+/// Joints outside the group stay at the values of a full configuration *template*
+/// (e.g. the Panda's fingers at the request's values). `embed` is the world position of
+/// the group's tip link, so the points of arm results trace the end effector.
+///
+/// ```
+/// use pathmodes::prelude::*;
+/// use pathmodes::robot::{ArmGroup, Robot};
+/// use pathmodes::space::Arm;
+/// use std::sync::Arc;
+/// let urdf = r#"<robot name="r">
+///   <link name="base"/><link name="tool"/>
+///   <joint name="turn" type="continuous"><parent link="base"/><child link="tool"/>
+///     <axis xyz="0 0 1"/></joint>
+/// </robot>"#;
+/// let robot = Arc::new(Robot::from_urdf_str(urdf, std::path::Path::new(".")).unwrap());
+/// let arm = Arm::new(robot.clone(), ArmGroup::all(&robot)).unwrap();
+/// // From 3 to -3 rad the short way is through ±π.
+/// let d = arm.distance(&vec![3.0], &vec![-3.0]);
+/// assert!((d - (std::f64::consts::TAU - 6.0)).abs() < 1e-12);
+/// assert_eq!(arm.kind(), "arm");
+/// ```
+#[derive(Clone, Debug)]
+pub struct Arm {
+    robot: Arc<Robot>,
+    group: ArmGroup,
+    /// Configuration-vector index of each state coordinate.
+    variables: Vec<usize>,
+    bounds: Vec<[f64; 2]>,
+    wraps: Vec<bool>,
+    weights: Vec<f64>,
+    template: Vec<f64>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<(Vec<f64>, Vec<Isometry3<f64>>)> = const { RefCell::new((Vec::new(), Vec::new())) };
+}
+
+impl Arm {
+    /// The space of `group`'s joints, the other joints held at the robot's neutral
+    /// configuration (zero, clamped into the limits) until [`Arm::with_template`].
+    pub fn new(robot: Arc<Robot>, group: ArmGroup) -> Result<Arm> {
+        let variables = group.variables(&robot);
+        if variables.len() != group.joints.len() || variables.is_empty() {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "planning group {:?} must name movable joints only, at least one",
+                    group.name
+                ),
+            });
+        }
+        let mut bounds = Vec::with_capacity(variables.len());
+        let mut wraps = Vec::with_capacity(variables.len());
+        for &j in &group.joints {
+            let joint = &robot.joints()[j];
+            let (b, w) = match (joint.kind, joint.limits) {
+                (JointKind::Continuous, _) => ([-PI, PI], true),
+                (_, Some(l)) if l.upper > l.lower => ([l.lower, l.upper], false),
+                _ => {
+                    return Err(Error::BadJoint {
+                        robot: robot.name().into(),
+                        joint: joint.name.clone(),
+                        message: "a planning joint needs limits with lower < upper".into(),
+                    });
+                }
+            };
+            bounds.push(b);
+            wraps.push(w);
+        }
+        let weights = vec![1.0; variables.len()];
+        let template = robot.neutral_configuration();
+        Ok(Arm {
+            robot,
+            group,
+            variables,
+            bounds,
+            wraps,
+            weights,
+            template,
+        })
+    }
+
+    /// Hold the joints outside the group at the values of `configuration` (one value per
+    /// movable joint of the robot, see [`Robot::movable_joints`]).
+    pub fn with_template(mut self, configuration: Vec<f64>) -> Result<Arm> {
+        self.robot.check_configuration(&configuration)?;
+        self.template = configuration;
+        Ok(self)
+    }
+
+    /// Weight each joint's difference in the distance (one positive weight per group
+    /// joint).
+    pub fn with_weights(mut self, weights: Vec<f64>) -> Result<Arm> {
+        if weights.len() != self.variables.len()
+            || weights.iter().any(|w| !(w.is_finite() && *w > 0.0))
+        {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "arm weights {weights:?}: need {} positive numbers",
+                    self.variables.len()
+                ),
+            });
+        }
+        self.weights = weights;
+        Ok(self)
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Arc<Robot> {
+        &self.robot
+    }
+
+    /// The planning group.
+    pub fn group(&self) -> &ArmGroup {
+        &self.group
+    }
+
+    /// The names of the state's joints, in order.
+    pub fn joint_names(&self) -> Vec<String> {
+        self.group
+            .joint_names(&self.robot)
+            .into_iter()
+            .map(String::from)
+            .collect()
+    }
+
+    /// `[lower, upper]` of every state coordinate.
+    pub fn bounds(&self) -> &[[f64; 2]] {
+        &self.bounds
+    }
+
+    /// Whether each state coordinate wraps (continuous joints).
+    pub fn wraps(&self) -> &[bool] {
+        &self.wraps
+    }
+
+    /// The full configuration template (values of the joints outside the group).
+    pub fn template(&self) -> &[f64] {
+        &self.template
+    }
+
+    /// The robot's full configuration at `state`: the template with the group's joints
+    /// set from `state`.
+    pub fn configuration(&self, state: &[f64]) -> Vec<f64> {
+        let mut q = Vec::with_capacity(self.template.len());
+        self.configuration_into(state, &mut q);
+        q
+    }
+
+    /// [`Arm::configuration`] into `q`, allocating nothing once it has the capacity.
+    pub fn configuration_into(&self, state: &[f64], q: &mut Vec<f64>) {
+        q.clear();
+        q.extend_from_slice(&self.template);
+        for (&v, &x) in self.variables.iter().zip(state) {
+            q[v] = x;
+        }
+    }
+
+    /// World poses of every link at `state`, into `poses`.
+    pub fn link_poses_into(
+        &self,
+        state: &[f64],
+        q: &mut Vec<f64>,
+        poses: &mut Vec<Isometry3<f64>>,
+    ) {
+        self.configuration_into(state, q);
+        forward_kinematics_into(&self.robot, q, poses);
+    }
+
+    /// The signed difference `b - a` of coordinate `i`, the short way for wrapping joints.
+    fn delta(&self, i: usize, a: f64, b: f64) -> f64 {
+        if self.wraps[i] { wrap_pi(b - a) } else { b - a }
+    }
+}
+
+impl StateSpace for Arm {
+    type State = ArmState;
+
+    fn kind(&self) -> &'static str {
+        "arm"
+    }
+
+    fn dimension(&self) -> usize {
+        self.variables.len()
+    }
+
+    fn distance(&self, a: &ArmState, b: &ArmState) -> f64 {
+        let mut sum = 0.0;
+        for i in 0..self.variables.len() {
+            let d = self.weights[i] * self.delta(i, a[i], b[i]);
+            sum += d * d;
+        }
+        sum.sqrt()
+    }
+
+    fn interpolate(&self, a: &ArmState, b: &ArmState, t: f64) -> ArmState {
+        (0..self.variables.len())
+            .map(|i| {
+                let x = a[i] + t * self.delta(i, a[i], b[i]);
+                if self.wraps[i] {
+                    wrap_pi(x)
+                } else {
+                    x.clamp(self.bounds[i][0], self.bounds[i][1])
+                }
+            })
+            .collect()
+    }
+
+    fn sample_uniform(&self, rng: &mut PlannerRng) -> ArmState {
+        self.bounds
+            .iter()
+            .map(|&[lo, hi]| rng.random_range(lo..hi))
+            .collect()
+    }
+
+    fn sample_near(&self, near: &ArmState, distance: f64, rng: &mut PlannerRng) -> ArmState {
+        // A point of the weighted ball: a Gaussian direction, radius r·U^(1/n).
+        let n = self.variables.len();
+        let dir: Vec<f64> = (0..n)
+            .map(|_| {
+                // Box–Muller from two uniforms.
+                let u1: f64 = 1.0 - rng.random::<f64>();
+                let u2: f64 = rng.random();
+                (-2.0 * u1.ln()).sqrt() * (TAU * u2).cos()
+            })
+            .collect();
+        let norm = dir.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-300);
+        let radius = distance * rng.random::<f64>().powf(1.0 / n as f64);
+        let mut s: ArmState = (0..n)
+            .map(|i| near[i] + dir[i] / norm * radius / self.weights[i])
+            .collect();
+        // Clamping toward bounds that contain `near` and wrapping only shorten the way.
+        self.enforce_bounds(&mut s);
+        s
+    }
+
+    fn maximum_extent(&self) -> f64 {
+        (0..self.variables.len())
+            .map(|i| {
+                let [lo, hi] = self.bounds[i];
+                let span = if self.wraps[i] { PI } else { hi - lo };
+                (self.weights[i] * span).powi(2)
+            })
+            .sum::<f64>()
+            .sqrt()
+    }
+
+    fn measure(&self) -> f64 {
+        (0..self.variables.len())
+            .map(|i| self.weights[i] * (self.bounds[i][1] - self.bounds[i][0]))
+            .product()
+    }
+
+    fn enforce_bounds(&self, s: &mut ArmState) {
+        for (i, x) in s.iter_mut().enumerate() {
+            *x = if self.wraps[i] {
+                wrap_pi(*x)
+            } else {
+                x.clamp(self.bounds[i][0], self.bounds[i][1])
+            };
+        }
+    }
+
+    fn satisfies_bounds(&self, s: &ArmState) -> bool {
+        s.len() == self.variables.len()
+            && s.iter().enumerate().all(|(i, x)| {
+                let [lo, hi] = self.bounds[i];
+                if self.wraps[i] {
+                    (lo..hi).contains(x)
+                } else {
+                    (lo..=hi).contains(x)
+                }
+            })
+    }
+
+    fn embed(&self, s: &ArmState) -> [f64; 3] {
+        SCRATCH.with(|cell| {
+            let mut guard = cell.borrow_mut();
+            let (q, poses) = &mut *guard;
+            self.link_poses_into(s, q, poses);
+            let p = poses[self.group.tip].translation.vector;
+            [p.x, p.y, p.z]
+        })
+    }
+
+    fn coordinates(&self, s: &ArmState) -> Vec<f64> {
+        s.clone()
+    }
+
+    fn state_from_coordinates(&self, c: &[f64]) -> Result<ArmState> {
+        check_coordinates(self.kind(), c, self.variables.len())?;
+        Ok(c.to_vec())
+    }
+}
