@@ -160,6 +160,13 @@ impl World {
         self.broad_phase.any(aabb, |_| true)
     }
 
+    /// Call `visit` with every obstacle whose box may overlap `aabb` until it returns
+    /// `true`; whether one did.
+    #[inline]
+    pub(crate) fn any_in_box(&self, aabb: &Aabb, visit: impl FnMut(usize) -> bool) -> bool {
+        self.broad_phase.any(aabb, visit)
+    }
+
     /// The index of an obstacle that the moving shape of `sweep` touches at some time in
     /// `[0, 1]`, if any.
     ///

@@ -9,6 +9,7 @@ use nalgebra::Isometry3;
 use parry3d::bounding_volume::Aabb;
 use parry3d::math::{Pose, Vector};
 use parry3d::query::{DefaultQueryDispatcher, QueryDispatcher};
+use parry3d::shape::Shape;
 
 /// What a configuration collides with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -233,7 +234,20 @@ impl RobotCollider {
             }
             for (s, pose) in self.shapes[a..b].iter().zip(&shapes[a..b]) {
                 let aabb = sphere_box(pose.transform_point(s.center), s.radius);
-                if let Some(obstacle) = world.first_hit_in(&*s.shape, pose, &aabb) {
+                let mut found = None;
+                world.any_in_box(&aabb, |i| {
+                    let o = &world.obstacles()[i];
+                    let pos12 = pose.inv_mul(&o.pose);
+                    let hit = touch(&pos12, &*s.shape, &*o.shape)
+                        && s.exact
+                            .as_ref()
+                            .is_none_or(|m| touch(&pos12, &**m, &*o.shape));
+                    if hit {
+                        found = Some(i);
+                    }
+                    hit
+                });
+                if let Some(obstacle) = found {
                     return Some(Contact::World { link: l, obstacle });
                 }
             }
@@ -273,9 +287,26 @@ fn shapes_touch(s1: &LinkShape, p1: &Pose, s2: &LinkShape, p2: &Pose) -> bool {
     if s1.is_ball && s2.is_ball {
         return true;
     }
-    // An unsupported pair counts as touching: never call a state free unchecked.
+    let pos12 = p1.inv_mul(p2);
+    if !touch(&pos12, &*s1.shape, &*s2.shape) {
+        return false;
+    }
+    match (&s1.exact, &s2.exact) {
+        (None, None) => true,
+        (m1, m2) => {
+            let g1 = m1.as_ref().unwrap_or(&s1.shape);
+            let g2 = m2.as_ref().unwrap_or(&s2.shape);
+            touch(&pos12, &**g1, &**g2)
+        }
+    }
+}
+
+/// Whether two shapes at relative pose `pos12` touch or overlap. An unsupported pair
+/// counts as touching: never call a state free unchecked.
+#[inline]
+fn touch(pos12: &Pose, g1: &dyn Shape, g2: &dyn Shape) -> bool {
     DefaultQueryDispatcher
-        .intersection_test(&p1.inv_mul(p2), &*s1.shape, &*s2.shape)
+        .intersection_test(pos12, g1, g2)
         .map_or(true, |r| r.intersecting)
 }
 

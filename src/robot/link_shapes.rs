@@ -13,9 +13,9 @@ use std::path::PathBuf;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CollisionModel {
     /// The URDF's `<collision>` geometry. Meshes become their **convex hull** (one per
-    /// mesh file) unless `exact`, which keeps the triangle mesh: hulls are faster and a
-    /// little conservative (they fill concave parts), meshes are exact on the surface
-    /// but do not detect a shape wholly inside them.
+    /// mesh file) unless `exact`: hulls are fast and conservative (they fill concave
+    /// parts). With `exact`, a contact of the hull is confirmed on the triangle mesh,
+    /// which is exact on the surface (a shape wholly inside a mesh is not detected).
     Meshes {
         /// Keep triangle meshes instead of their convex hulls.
         exact: bool,
@@ -58,6 +58,9 @@ pub struct LinkShape {
     pub radius: f32,
     /// Whether the shape is a ball (its bounding sphere is the shape itself).
     pub is_ball: bool,
+    /// With [`CollisionModel::Meshes`]` { exact: true }`, the triangle mesh that decides
+    /// when `shape` (its convex hull) touches something.
+    pub exact: Option<SharedShape>,
 }
 
 impl std::fmt::Debug for LinkShape {
@@ -88,7 +91,8 @@ pub(crate) fn build_link_shapes(
     geometry: &Robot,
     model: CollisionModel,
 ) -> Result<Vec<LinkShape>> {
-    let mut cache: HashMap<(PathBuf, [u64; 3]), SharedShape> = HashMap::new();
+    let mut cache: HashMap<(PathBuf, [u64; 3]), (SharedShape, Option<SharedShape>)> =
+        HashMap::new();
     let mut shapes = Vec::new();
     for source in geometry.links() {
         if source.collisions.is_empty() {
@@ -115,6 +119,7 @@ pub(crate) fn build_link_shapes(
                 }
             };
             let mut frame = c.origin;
+            let mut exact = None;
             let (shape, kind) = match &c.geometry {
                 LinkGeometry::Box { size } => (
                     SharedShape::cuboid(
@@ -148,20 +153,17 @@ pub(crate) fn build_link_shapes(
                 }
                 LinkGeometry::Mesh { path, scale, .. } => {
                     let key = (path.clone(), scale.map(f64::to_bits));
-                    let kind = if matches!(model, CollisionModel::Meshes { exact: true }) {
-                        "mesh"
-                    } else {
-                        "convex hull"
-                    };
-                    let shape = match cache.get(&key) {
+                    let want_exact = matches!(model, CollisionModel::Meshes { exact: true });
+                    let (hull, mesh) = match cache.get(&key) {
                         Some(s) => s.clone(),
                         None => {
-                            let s = mesh_shape(path, *scale, kind == "mesh")?;
+                            let s = mesh_shapes(path, *scale, want_exact)?;
                             cache.insert(key, s.clone());
                             s
                         }
                     };
-                    (shape, kind)
+                    exact = mesh;
+                    (hull, if want_exact { "mesh" } else { "convex hull" })
                 }
             };
             let sphere = shape.compute_local_bounding_sphere();
@@ -173,25 +175,33 @@ pub(crate) fn build_link_shapes(
                 local: pose_to_parry(&frame),
                 center: sphere.center,
                 radius: sphere.radius,
+                exact,
             });
         }
     }
     Ok(shapes)
 }
 
-fn mesh_shape(path: &std::path::Path, scale: [f64; 3], exact: bool) -> Result<SharedShape> {
+/// The convex hull of a mesh file, and with `exact` its triangle mesh too.
+fn mesh_shapes(
+    path: &std::path::Path,
+    scale: [f64; 3],
+    exact: bool,
+) -> Result<(SharedShape, Option<SharedShape>)> {
     let mesh = load_mesh(path, scale)?;
-    if exact {
-        return SharedShape::trimesh(mesh.vertices, mesh.triangles).map_err(|e| Error::Mesh {
-            path: path.to_path_buf(),
-            message: format!("not a usable triangle mesh: {e}"),
-        });
-    }
-    SharedShape::convex_hull(&mesh.vertices).ok_or_else(|| Error::Mesh {
+    let hull = SharedShape::convex_hull(&mesh.vertices).ok_or_else(|| Error::Mesh {
         path: path.to_path_buf(),
         message: format!(
             "the {} vertices have no convex hull (all on one line, or degenerate)",
             mesh.vertices.len()
         ),
-    })
+    })?;
+    if !exact {
+        return Ok((hull, None));
+    }
+    let trimesh = SharedShape::trimesh(mesh.vertices, mesh.triangles).map_err(|e| Error::Mesh {
+        path: path.to_path_buf(),
+        message: format!("not a usable triangle mesh: {e}"),
+    })?;
+    Ok((hull, Some(trimesh)))
 }

@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod arm;
+
 use std::path::PathBuf;
 
 /// The repository root.

@@ -1,0 +1,93 @@
+//! The shared Panda and UR5 among the MotionBenchMaker scenes: every start state is free,
+//! and hand-made colliding configurations are caught, naming the links.
+
+mod common;
+
+use common::arm::{mbm_problems, scene_world, shared_robot, start_state};
+use pathmodes::prelude::*;
+use pathmodes::robot::CollisionModel;
+use std::sync::Arc;
+
+fn all_start_states_free(name: &str, model: CollisionModel) -> (usize, Vec<String>) {
+    let Some(robot) = shared_robot(name) else {
+        return (0, Vec::new());
+    };
+    let Some(problems) = mbm_problems(name) else {
+        return (0, Vec::new());
+    };
+    let collider = Arc::new(robot.collider(model));
+    let mut bad = Vec::new();
+    for (scenario, scene, request) in &problems {
+        let (names, positions) = start_state(request);
+        let q = robot.configuration(&names, &positions);
+        let validity = robot.validity(collider.clone(), scene_world(scene), q.clone());
+        let state: Vec<f64> = robot
+            .group
+            .variables(&robot.robot)
+            .iter()
+            .map(|&v| q[v])
+            .collect();
+        if let Some(why) = validity.collision_report(&state) {
+            bad.push(format!("{scenario} {}: {why}", request.display()));
+        }
+    }
+    (problems.len(), bad)
+}
+
+#[test]
+fn every_panda_start_state_is_free_with_meshes() {
+    let (n, bad) = all_start_states_free("panda", CollisionModel::default());
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    eprintln!("panda: {n} start states free");
+}
+
+/// The UR5's forearm is concave: its convex hull reaches the wrist and, in the
+/// `table_under_pick` start pose, the table top, so only exact meshes (hulls confirmed on
+/// the triangles) see these start states as free.
+#[test]
+fn every_ur5_start_state_is_free_with_exact_meshes() {
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::Meshes { exact: true });
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    eprintln!("ur5: {n} start states free");
+}
+
+#[test]
+fn every_panda_start_state_is_free_with_exact_meshes() {
+    let (n, bad) = all_start_states_free("panda", CollisionModel::Meshes { exact: true });
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
+/// With convex hulls the UR5's folded `table_under_pick` start is (conservatively) in
+/// collision: the hull of the forearm touches the wrist.
+#[test]
+fn ur5_hulls_are_conservative_in_table_under_pick() {
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::default());
+    if n == 0 {
+        return;
+    }
+    assert!(
+        !bad.is_empty() && bad.len() < n / 10,
+        "{} of {n}",
+        bad.len()
+    );
+    assert!(
+        bad.iter()
+            .all(|b| b.starts_with("table_under_pick_ur5") && b.contains("forearm_link")),
+        "{bad:?}"
+    );
+}
