@@ -9,6 +9,7 @@ pub mod optimize;
 pub mod planners;
 pub mod problem;
 pub mod roadmap;
+pub mod robot;
 pub mod space;
 pub mod validity;
 
