@@ -21,12 +21,20 @@ fn every_motionbenchmaker_request_parses() {
                     continue;
                 }
                 let r = load_moveit_request(&file).unwrap_or_else(|e| panic!("{e}"));
-                let group = if robot == "panda" { "panda_arm" } else { "manipulator" };
+                let group = if robot == "panda" {
+                    "panda_arm"
+                } else {
+                    "manipulator"
+                };
                 assert_eq!(r.group_name.as_deref(), Some(group), "{}", file.display());
                 let arm_joints = if robot == "panda" { 7 } else { 6 };
                 assert_eq!(r.goal.len(), arm_joints, "{}", file.display());
                 for (joint, _) in &r.goal {
-                    assert!(r.start_position(joint).is_some(), "{}: {joint}", file.display());
+                    assert!(
+                        r.start_position(joint).is_some(),
+                        "{}: {joint}",
+                        file.display()
+                    );
                 }
                 count += 1;
             }

@@ -1,11 +1,17 @@
 //! Reading problem files and writing results.
 
+mod arm_model;
+mod arm_problem;
+mod arm_query;
 mod atomic;
 mod moveit_request;
 mod moveit_scene;
 mod problem_file;
 mod scene;
 
+pub use arm_model::MODEL_NAMES;
+pub use arm_problem::{ArmRobot, RobotFiles};
+pub use arm_query::{ArmQuery, query_from_request};
 pub(crate) use atomic::read_text;
 pub use atomic::write_atomic;
 pub use moveit_request::{MotionPlanRequest, load_moveit_request, parse_moveit_request};
@@ -29,6 +35,7 @@ macro_rules! with_problem {
             $crate::io::AnyProblem::Klein($p) => $body,
             $crate::io::AnyProblem::Se2($p) => $body,
             $crate::io::AnyProblem::Se3($p) => $body,
+            $crate::io::AnyProblem::Arm($p) => $body,
         }
     };
 }

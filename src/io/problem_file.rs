@@ -5,7 +5,7 @@ use crate::collision::{Body, PlacedShape, World};
 use crate::error::{Error, Result};
 use crate::problem::MotionCheck;
 use crate::problem::{PlannerParams, Problem};
-use crate::space::{Klein, Mobius, Plane, Se2, Se3, Sphere, StateSpace, Torus};
+use crate::space::{Arm, ByEmbedding, Klein, Mobius, Plane, Se2, Se3, Sphere, StateSpace, Torus};
 use crate::validity::{
     Ball, Circle, ContinuousMotion, PlaneObstacles, Polygon, RigidValidity, SurfaceObstacles,
 };
@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// The space kinds a problem file can name.
-pub const SPACE_KINDS: &str = "plane, sphere, torus, mobius, klein, se2, se3";
+pub const SPACE_KINDS: &str = "plane, sphere, torus, mobius, klein, se2, se3, arm";
 
 /// A problem file as written (see `worlds/` for examples).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -71,7 +71,7 @@ pub struct SpaceSpec {
 }
 
 /// `[robot]`: a ball (disc) robot on the plane and surfaces, a rigid body of shapes in
-/// `se2`/`se3`.
+/// `se2`/`se3`, a URDF arm in an `arm` space.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobotSpec {
@@ -81,6 +81,57 @@ pub struct RobotSpec {
     /// The rigid body's shapes in its own frame (`[[robot.shapes]]`); `se2`/`se3`.
     #[serde(default)]
     pub shapes: Vec<PlacedShape>,
+    /// The arm's URDF, relative to the problem file; `arm`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub urdf: Option<PathBuf>,
+    /// The arm's SRDF (planning groups, allowed collisions), relative to the problem
+    /// file; `arm`, optional.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub srdf: Option<PathBuf>,
+    /// The planning group: an SRDF group name; `arm`. Without `group` and `joints`, every
+    /// movable joint is planned for.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub group: Option<String>,
+    /// The planning group as a list of joint names (instead of `group`); `arm`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joints: Option<Vec<String>>,
+    /// The link whose position stands for the arm: the `points` of results, and what
+    /// modes are compared by (default: the group's tip — the SRDF chain's tip link, or the
+    /// child link of the group's deepest joint); `arm`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip: Option<String>,
+    /// Collision model of the arm: `"convex"` (default: boxes, cylinders and spheres as
+    /// written, each mesh as its convex hull), `"exact"` (meshes as triangle meshes),
+    /// `"spheres"` (the spherized URDF's spheres); `"mesh"` is `"convex"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
+    /// The spherized URDF for `model = "spheres"`, relative to the problem file (default:
+    /// `<urdf name>_spherized.urdf` beside the URDF).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spherized: Option<PathBuf>,
+    /// Positions of joints outside the planning group (default: 0, clamped into their
+    /// limits), e.g. `hold = { panda_finger_joint1 = 0.035 }`; `arm`.
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub hold: std::collections::BTreeMap<String, f64>,
+}
+
+impl RobotSpec {
+    /// The arm keys that are set (to refuse them in other spaces).
+    fn arm_keys(&self) -> Vec<&'static str> {
+        [
+            ("urdf", self.urdf.is_some()),
+            ("srdf", self.srdf.is_some()),
+            ("group", self.group.is_some()),
+            ("joints", self.joints.is_some()),
+            ("tip", self.tip.is_some()),
+            ("model", self.model.is_some()),
+            ("spherized", self.spherized.is_some()),
+            ("hold", !self.hold.is_empty()),
+        ]
+        .into_iter()
+        .filter_map(|(k, set)| set.then_some(k))
+        .collect()
+    }
 }
 
 /// `[world]`: obstacles imported from other files (rigid bodies).
@@ -140,6 +191,9 @@ pub enum AnyProblem {
     Se2(Problem<Se2>),
     /// A rigid body in space.
     Se3(Problem<Se3>),
+    /// A URDF arm (joint space of a planning group), its paths compared by where the end
+    /// effector goes.
+    Arm(Problem<ByEmbedding<Arm>>),
 }
 
 impl AnyProblem {
@@ -161,6 +215,14 @@ impl AnyProblem {
     /// The space kind.
     pub fn kind(&self) -> &'static str {
         crate::with_problem!(self, p => p.space.kind())
+    }
+
+    /// For arms, the names of the joints a state's coordinates are positions of.
+    pub fn joint_names(&self) -> Option<Vec<String>> {
+        match self {
+            AnyProblem::Arm(p) => Some(super::arm_problem::joint_names(&p.space)),
+            _ => None,
+        }
     }
 }
 
@@ -216,7 +278,10 @@ pub fn parse_problem(text: &str, origin: &Path) -> Result<LoadedProblem> {
         .unwrap_or(Path::new("."));
     let described = file.clone();
     let problem = build(file, base)?;
-    let shapes = if matches!(problem, AnyProblem::Se2(_) | AnyProblem::Se3(_)) {
+    let shapes = if matches!(
+        problem,
+        AnyProblem::Se2(_) | AnyProblem::Se3(_) | AnyProblem::Arm(_)
+    ) {
         rigid_obstacles(&described, base)?
     } else {
         Vec::new()
@@ -234,7 +299,7 @@ pub fn parse_problem(text: &str, origin: &Path) -> Result<LoadedProblem> {
     })
 }
 
-fn invalid(message: String) -> Error {
+pub(super) fn invalid(message: String) -> Error {
     Error::InvalidProblem { message }
 }
 
@@ -255,6 +320,7 @@ fn build(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
         "klein" => &[],
         "se2" => &["bounds", "height", "rotation_weight"],
         "se3" => &["bounds", "rotation_weight"],
+        "arm" => &[],
         _ => {
             return Err(Error::UnknownSpace {
                 kind: kind.into(),
@@ -282,6 +348,20 @@ fn build(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
                 }
             )));
         }
+    }
+    if kind == "arm" {
+        if file.robot.radius != 0.0 || !file.robot.shapes.is_empty() {
+            return Err(invalid(
+                "robot.radius and robot.shapes are not for an arm; an arm is robot.urdf".into(),
+            ));
+        }
+        let obstacles = rigid_obstacles(&file, base)?;
+        return super::arm_problem::build_arm(file, base, obstacles).map(AnyProblem::Arm);
+    }
+    if let Some(key) = file.robot.arm_keys().first() {
+        return Err(invalid(format!(
+            "robot.{key} is for an arm (space.kind = \"arm\"), not a {kind} space"
+        )));
     }
     let rigid = matches!(kind, "se2" | "se3");
     if rigid {
@@ -361,7 +441,7 @@ fn positive(name: &str, v: f64) -> Result<f64> {
     }
 }
 
-fn finish<S, V>(file: ProblemFile, space: S, world: V) -> Result<Problem<S>>
+pub(super) fn finish<S, V>(file: ProblemFile, space: S, world: V) -> Result<Problem<S>>
 where
     S: StateSpace,
     V: crate::validity::StateValidity<S::State> + 'static,
@@ -448,7 +528,7 @@ fn build_rigid(file: ProblemFile, base: &Path) -> Result<AnyProblem> {
 }
 
 /// A rigid problem's obstacles: its `[[obstacles]]` and those of its MoveIt scene.
-fn rigid_obstacles(file: &ProblemFile, base: &Path) -> Result<Vec<PlacedShape>> {
+pub(super) fn rigid_obstacles(file: &ProblemFile, base: &Path) -> Result<Vec<PlacedShape>> {
     let mut obstacles: Vec<PlacedShape> = obstacle_tables(&file.obstacles)?;
     if let Some(scene) = &file.world.moveit_scene {
         let scene = crate::io::load_moveit_scene(&base.join(scene))?;

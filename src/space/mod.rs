@@ -1,6 +1,7 @@
 //! State spaces: the [`StateSpace`] trait and its implementations.
 
 mod arm;
+mod by_embedding;
 mod se2;
 mod se3;
 mod state_space;
@@ -9,6 +10,7 @@ pub mod surface;
 pub mod sanity;
 
 pub use arm::{Arm, ArmState};
+pub use by_embedding::ByEmbedding;
 pub use se2::{Se2, Se2State};
 pub use se3::{Se3, Se3State};
 pub use state_space::{PlannerRng, StateSpace};

@@ -32,8 +32,10 @@ pub enum Command {
 /// `pathmodes run`.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
-    /// Problem file (TOML).
-    pub file: PathBuf,
+    /// Problem file (TOML); optional when the problem is given by `--urdf`, `--scene` and
+    /// `--request`.
+    #[arg(required_unless_present = "urdf", conflicts_with = "urdf")]
+    pub file: Option<PathBuf>,
     /// Seed of the random number generator (overrides the file's).
     #[arg(long)]
     pub seed: Option<u64>,
@@ -47,6 +49,25 @@ pub struct RunArgs {
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// An arm problem from MoveIt files instead of a problem file: the robot's URDF.
+    #[arg(long, requires_all = ["scene", "request"])]
+    pub urdf: Option<PathBuf>,
+    /// The robot's SRDF (planning groups, allowed collisions); with `--urdf`.
+    #[arg(long, requires = "urdf")]
+    pub srdf: Option<PathBuf>,
+    /// MoveIt planning scene (YAML): the obstacles; with `--urdf`.
+    #[arg(long, requires = "urdf")]
+    pub scene: Option<PathBuf>,
+    /// MoveIt motion-plan request (YAML): start joint state and goal joint constraints;
+    /// with `--urdf`.
+    #[arg(long, requires = "urdf")]
+    pub request: Option<PathBuf>,
+    /// Planning group (default: the request's `group_name`); with `--urdf`.
+    #[arg(long, requires = "urdf")]
+    pub group: Option<String>,
+    /// Collision model of the robot: `convex` (default), `exact`, `spheres`; with `--urdf`.
+    #[arg(long, requires = "urdf")]
+    pub model: Option<String>,
 }
 
 /// `pathmodes inspect`.
@@ -68,6 +89,34 @@ pub struct InspectArgs {
 pub enum BenchCommand {
     /// Run the paper's four surfaces and print its table beside ours.
     Paper(BenchPaperArgs),
+    /// Run MotionBenchMaker problems (MoveIt scene + request YAML) for one robot.
+    Mbm(BenchMbmArgs),
+}
+
+/// `pathmodes bench mbm`.
+#[derive(Debug, clap::Args)]
+pub struct BenchMbmArgs {
+    /// The robot's folder: its URDF (`*.urdf`, not `*_spherized.urdf`) and SRDF (`*.srdf`).
+    #[arg(long)]
+    pub robot: PathBuf,
+    /// The problems: `<scenario>/sceneNNNN.yaml` + `<scenario>/requestNNNN.yaml`.
+    #[arg(long)]
+    pub problems: PathBuf,
+    /// Problems per scenario (the first N by number; default: all).
+    #[arg(long)]
+    pub per_scenario: Option<usize>,
+    /// Wall-clock limit per problem in seconds (a first path within it counts as solved).
+    #[arg(long, default_value_t = 1.0)]
+    pub time_limit: f64,
+    /// Collision model of the robot: `convex` (default), `exact`, `spheres`.
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Seed of every run.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Write the per-problem results and the summaries as JSON to this file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
 }
 
 /// `pathmodes bench paper`.
@@ -133,6 +182,76 @@ mod tests {
         };
         assert_eq!(args.q.as_deref(), Some("-0.5,1"));
         assert!(args.json);
+    }
+
+    #[test]
+    fn run_takes_moveit_files_instead_of_a_problem_file() {
+        let cli = Cli::try_parse_from([
+            "pathmodes",
+            "run",
+            "--urdf",
+            "r.urdf",
+            "--scene",
+            "s.yaml",
+            "--request",
+            "q.yaml",
+            "--group",
+            "arm",
+            "--seed",
+            "3",
+        ])
+        .unwrap();
+        let Some(Command::Run(args)) = cli.command else {
+            panic!("expected run")
+        };
+        assert_eq!(args.file, None);
+        assert_eq!(args.urdf.unwrap(), PathBuf::from("r.urdf"));
+        assert_eq!(args.group.as_deref(), Some("arm"));
+        assert_eq!(args.seed, Some(3));
+        // A problem file or a URDF, not neither, not both; a URDF needs scene and request.
+        assert!(Cli::try_parse_from(["pathmodes", "run"]).is_err());
+        assert!(Cli::try_parse_from(["pathmodes", "run", "--urdf", "r.urdf"]).is_err());
+        assert!(
+            Cli::try_parse_from([
+                "pathmodes",
+                "run",
+                "w.toml",
+                "--urdf",
+                "r.urdf",
+                "--scene",
+                "s",
+                "--request",
+                "q"
+            ])
+            .is_err()
+        );
+    }
+
+    #[test]
+    fn parses_bench_mbm() {
+        let cli = Cli::try_parse_from([
+            "pathmodes",
+            "bench",
+            "mbm",
+            "--robot",
+            "panda",
+            "--problems",
+            "mbm/panda",
+            "--per-scenario",
+            "2",
+            "--json",
+            "o.json",
+        ])
+        .unwrap();
+        let Some(Command::Bench {
+            which: BenchCommand::Mbm(args),
+        }) = cli.command
+        else {
+            panic!("expected bench mbm")
+        };
+        assert_eq!(args.per_scenario, Some(2));
+        assert_eq!(args.time_limit, 1.0);
+        assert!(Cli::try_parse_from(["pathmodes", "bench", "mbm", "--robot", "r"]).is_err());
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! One file per subcommand.
 
+mod bench_mbm;
 mod bench_paper;
 mod inspect;
 mod report;
@@ -16,5 +17,8 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
         }) => bench_paper::bench_paper(args),
+        Some(Command::Bench {
+            which: BenchCommand::Mbm(args),
+        }) => bench_mbm::bench_mbm(args),
     }
 }

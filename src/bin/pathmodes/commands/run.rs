@@ -1,9 +1,11 @@
-//! `pathmodes run FILE` and the default demo.
+//! `pathmodes run FILE` (or `run --urdf U --scene S --request R`) and the default demo.
 
 use super::report::print_mode_table;
 use crate::cli::RunArgs;
 use anyhow::Context;
-use pathmodes::io::{load_problem, parse_problem, write_atomic};
+use pathmodes::io::{
+    ArmRobot, LoadedProblem, RobotFiles, load_problem, parse_problem, write_atomic,
+};
 use pathmodes::{Estimator, ModeSet, with_problem};
 
 /// The default demo problem: the paper's punctured sphere.
@@ -11,7 +13,7 @@ const DEMO: &str = include_str!("../../../../worlds/sphere.toml");
 
 /// `pathmodes run`.
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
-    let mut loaded = load_problem(&args.file)?;
+    let mut loaded = load(&args)?;
     let params = loaded.problem.params_mut();
     if let Some(seed) = args.seed {
         params.seed = seed;
@@ -33,9 +35,25 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Run the estimator on any problem and summarize.
+/// The problem of a problem file, or of `--urdf` with MoveIt's scene and request.
+fn load(args: &RunArgs) -> anyhow::Result<LoadedProblem> {
+    match (&args.file, &args.urdf, &args.scene, &args.request) {
+        (Some(file), _, _, _) => Ok(load_problem(file)?),
+        (None, Some(urdf), Some(scene), Some(request)) => {
+            let files = RobotFiles::with_urdf(urdf.clone(), args.srdf.clone());
+            let robot = ArmRobot::load(&files, args.model.as_deref())?;
+            Ok(robot.moveit_problem(scene, request, args.group.as_deref())?)
+        }
+        // clap requires FILE or --urdf with --scene and --request.
+        _ => anyhow::bail!("give a problem file, or --urdf with --scene and --request"),
+    }
+}
+
+/// Run the estimator on any problem and summarize (with the joint names of an arm).
 pub fn estimate(problem: &pathmodes::io::AnyProblem) -> ModeSet {
-    with_problem!(problem, p => Estimator::new(p).run().to_mode_set(p))
+    let mut set = with_problem!(problem, p => Estimator::new(p).run().to_mode_set(p));
+    set.joint_names = problem.joint_names();
+    set
 }
 
 /// `pathmodes` with no arguments.

@@ -1,0 +1,336 @@
+//! Arm problems: a URDF robot, a planning group, the joints held outside it, a world of
+//! obstacles, and a start and goal over the group's joints — from a problem file
+//! (`[space] kind = "arm"`) or from MoveIt files (a planning scene and a motion-plan
+//! request).
+
+use super::arm_query::{ArmQuery, query_from_request};
+use super::problem_file::{ProblemFile, RobotSpec, SpaceSpec, invalid};
+use super::{LoadedProblem, Scene, load_moveit_request, load_moveit_scene};
+use crate::collision::{PlacedShape, World};
+use crate::error::{Error, Result};
+use crate::io::AnyProblem;
+use crate::problem::{MotionCheck, PlannerParams, Problem};
+use crate::robot::{ArmGroup, Robot, Srdf};
+use crate::space::{Arm, ByEmbedding, StateSpace};
+use crate::validity::ArmValidity;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The files of one robot: its URDF, and optionally its SRDF and spherized URDF.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RobotFiles {
+    /// The URDF.
+    pub urdf: PathBuf,
+    /// The SRDF (planning groups, disabled collision pairs).
+    pub srdf: Option<PathBuf>,
+    /// A URDF whose collision elements are spheres (for `model = "spheres"`).
+    pub spherized: Option<PathBuf>,
+}
+
+impl RobotFiles {
+    /// A URDF with its spherized twin `<stem>_spherized.urdf` beside it, when that exists.
+    pub fn with_urdf(urdf: PathBuf, srdf: Option<PathBuf>) -> Self {
+        let spherized = urdf
+            .file_stem()
+            .map(|stem| urdf.with_file_name(format!("{}_spherized.urdf", stem.to_string_lossy())))
+            .filter(|p| p.is_file() && *p != urdf);
+        Self {
+            urdf,
+            srdf,
+            spherized,
+        }
+    }
+
+    /// The robot files in folder `dir`, found by name: the one `*.urdf` that does not end
+    /// in `_spherized.urdf` is the URDF, `*_spherized.urdf` the spherized model, and the
+    /// one `*.srdf` the SRDF (optional). Several candidates for one role are an error.
+    ///
+    /// ```no_run
+    /// let files = pathmodes::io::RobotFiles::find_in("robots/arm6".as_ref()).unwrap();
+    /// assert!(files.urdf.ends_with("arm6.urdf"));
+    /// ```
+    pub fn find_in(dir: &Path) -> Result<Self> {
+        let entries = std::fs::read_dir(dir).map_err(|source| Error::Io {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+        let mut names: Vec<PathBuf> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.is_file())
+            .collect();
+        names.sort();
+        let ends = |p: &PathBuf, suffix: &str| {
+            p.file_name()
+                .is_some_and(|n| n.to_string_lossy().to_ascii_lowercase().ends_with(suffix))
+        };
+        let pick = |role: &str, found: Vec<&PathBuf>| -> Result<Option<PathBuf>> {
+            match found.as_slice() {
+                [] => Ok(None),
+                [one] => Ok(Some((*one).clone())),
+                several => Err(invalid(format!(
+                    "{}: several {role} files ({}); keep one",
+                    dir.display(),
+                    several
+                        .iter()
+                        .map(|p| p.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))),
+            }
+        };
+        let spherized = pick(
+            "spherized URDF",
+            names
+                .iter()
+                .filter(|p| ends(p, "_spherized.urdf"))
+                .collect(),
+        )?;
+        let urdf = pick(
+            "URDF",
+            names
+                .iter()
+                .filter(|p| ends(p, ".urdf") && !ends(p, "_spherized.urdf"))
+                .collect(),
+        )?
+        .ok_or_else(|| invalid(format!("{}: no *.urdf robot description", dir.display())))?;
+        let srdf = pick("SRDF", names.iter().filter(|p| ends(p, ".srdf")).collect())?;
+        Ok(Self {
+            urdf,
+            srdf,
+            spherized,
+        })
+    }
+}
+
+/// A robot loaded once (kinematics, SRDF, collision model) to make many problems.
+pub struct ArmRobot {
+    files: RobotFiles,
+    robot: Arc<Robot>,
+    srdf: Option<Srdf>,
+    model: super::arm_model::ArmModel,
+}
+
+impl ArmRobot {
+    /// Load the robot of `files` with collision model `model` (`"convex"` when `None`;
+    /// see [`RobotSpec::model`]).
+    pub fn load(files: &RobotFiles, model: Option<&str>) -> Result<Self> {
+        let robot = Arc::new(Robot::from_urdf_file(&files.urdf)?);
+        let srdf = files.srdf.as_deref().map(Srdf::from_file).transpose()?;
+        let model = super::arm_model::ArmModel::load(&robot, srdf.as_ref(), files, model)?;
+        Ok(Self {
+            files: files.clone(),
+            robot,
+            srdf,
+            model,
+        })
+    }
+
+    /// The robot's kinematic tree.
+    pub fn robot(&self) -> &Arc<Robot> {
+        &self.robot
+    }
+
+    /// The collision model's name (`"convex"`, `"exact"`, `"spheres"`).
+    pub fn model_name(&self) -> &'static str {
+        self.model.name()
+    }
+
+    /// The planning group: the SRDF group `group`, or the list of joints `joints`, or
+    /// (neither) the SRDF's only group or else every movable joint.
+    pub fn group(&self, group: Option<&str>, joints: Option<&[String]>) -> Result<ArmGroup> {
+        match (group, joints, &self.srdf) {
+            (Some(_), Some(_), _) => Err(invalid(
+                "give the planning group as robot.group or as robot.joints, not both".into(),
+            )),
+            (Some(name), None, Some(srdf)) => ArmGroup::from_srdf(&self.robot, srdf, name),
+            (Some(name), None, None) => Err(invalid(format!(
+                "planning group {name:?} needs the robot's SRDF (robot.srdf or --srdf)"
+            ))),
+            (None, Some(joints), _) => ArmGroup::from_joint_names(&self.robot, joints),
+            (None, None, Some(srdf)) if srdf.groups.len() == 1 => {
+                ArmGroup::from_srdf(&self.robot, srdf, &srdf.groups[0].name)
+            }
+            (None, None, _) => Ok(ArmGroup::all(&self.robot)),
+        }
+    }
+
+    /// The problem of MoveIt files: obstacles from the planning scene, start from the
+    /// request's start state, goal from its joint constraints, planning group `group` (or
+    /// the request's `group_name`); movable joints outside the group are held at the
+    /// request's start values (0 where it gives none).
+    pub fn moveit_problem(
+        &self,
+        scene: &Path,
+        request: &Path,
+        group: Option<&str>,
+    ) -> Result<LoadedProblem> {
+        let world = load_moveit_scene(scene)?;
+        let req = load_moveit_request(request)?;
+        let name = group.or(req.group_name.as_deref());
+        let group = self.group(name, None)?;
+        let query = query_from_request(&self.robot, &group, &req).map_err(|e| match e {
+            Error::InvalidProblem { message } => Error::Parse {
+                path: request.to_path_buf(),
+                message,
+            },
+            other => other,
+        })?;
+        let problem_name = request
+            .file_stem()
+            .map_or_else(|| "moveit".to_string(), |s| s.to_string_lossy().into());
+        let params = PlannerParams::default();
+        let spec = RobotSpec {
+            urdf: Some(self.files.urdf.clone()),
+            srdf: self.files.srdf.clone(),
+            group: Some(group.name.clone()),
+            model: Some(self.model_name().into()),
+            hold: query.held(&self.robot, &group),
+            ..Default::default()
+        };
+        let problem = self.problem(
+            &problem_name,
+            group,
+            &query,
+            world.obstacles.clone(),
+            params.clone(),
+        )?;
+        let scene = arm_scene(&problem, spec, world.obstacles, &query, params);
+        Ok(LoadedProblem {
+            problem: AnyProblem::Arm(problem),
+            expect: Default::default(),
+            path: None,
+            scene,
+        })
+    }
+
+    /// The problem of moving `group` from `query.start` to `query.goal` among
+    /// `obstacles`, the other joints held at `query.template`.
+    pub fn problem(
+        &self,
+        name: &str,
+        group: ArmGroup,
+        query: &ArmQuery,
+        obstacles: Vec<PlacedShape>,
+        params: PlannerParams,
+    ) -> Result<Problem<ByEmbedding<Arm>>> {
+        let world = Arc::new(World::from_specs(&obstacles, Path::new("."))?);
+        let space = self
+            .model
+            .space(&self.robot, group, query.template.clone())?;
+        let validity: ArmValidity = self.model.validity(&space, world)?;
+        let start = space
+            .state_from_coordinates(&query.start)
+            .map_err(|e| rename(e, "start"))?;
+        let goal = space
+            .state_from_coordinates(&query.goal)
+            .map_err(|e| rename(e, "goal"))?;
+        Problem::new(name, space, validity, start, goal, params)
+    }
+}
+
+fn rename(e: Error, what: &str) -> Error {
+    match e {
+        Error::Dimension {
+            space,
+            expected,
+            got,
+            ..
+        } => Error::Dimension {
+            what: what.into(),
+            space,
+            expected,
+            got,
+        },
+        other => other,
+    }
+}
+
+/// The scene of an arm problem (for results and viewers).
+fn arm_scene(
+    problem: &Problem<ByEmbedding<Arm>>,
+    robot: RobotSpec,
+    shapes: Vec<PlacedShape>,
+    query: &ArmQuery,
+    params: PlannerParams,
+) -> Scene {
+    Scene {
+        space: Some(SpaceSpec {
+            kind: "arm".into(),
+            bounds: None,
+            height: None,
+            rotation_weight: None,
+            radius: None,
+            major_radius: None,
+            minor_radius: None,
+            half_width: None,
+        }),
+        robot,
+        shapes,
+        start: query.start.clone(),
+        goal: query.goal.clone(),
+        start_point: problem.space.embed(&problem.start),
+        goal_point: problem.space.embed(&problem.goal),
+        params,
+        ..Default::default()
+    }
+}
+
+/// The problem of an `arm` problem file (paths relative to `base`, the file's folder).
+pub(super) fn build_arm(
+    file: ProblemFile,
+    base: &Path,
+    obstacles: Vec<PlacedShape>,
+) -> Result<Problem<ByEmbedding<Arm>>> {
+    if file.planner.motion == MotionCheck::Continuous {
+        return Err(invalid(
+            "planner.motion = \"continuous\" is for se2/se3; an arm checks motions discretely"
+                .into(),
+        ));
+    }
+    let spec = &file.robot;
+    let urdf = spec
+        .urdf
+        .as_ref()
+        .ok_or_else(|| invalid("an arm needs robot.urdf = \"path/to/robot.urdf\"".into()))?;
+    let mut files =
+        RobotFiles::with_urdf(base.join(urdf), spec.srdf.as_ref().map(|p| base.join(p)));
+    if let Some(s) = &spec.spherized {
+        files.spherized = Some(base.join(s));
+    }
+    let robot = ArmRobot::load(&files, spec.model.as_deref())?;
+    let mut group = robot.group(spec.group.as_deref(), spec.joints.as_deref())?;
+    if let Some(tip) = &spec.tip {
+        group.tip = robot.robot.link_index(tip).ok_or_else(|| {
+            invalid(format!(
+                "robot.tip: robot {:?} has no link {tip:?}",
+                robot.robot.name()
+            ))
+        })?;
+    }
+    let query = ArmQuery::from_file(
+        &robot.robot,
+        &group,
+        &spec.hold,
+        &file.query.start,
+        &file.query.goal,
+    )?;
+    // The world's mesh obstacles are relative to the problem file.
+    let world_base = base.to_path_buf();
+    let world = Arc::new(World::from_specs(&obstacles, &world_base)?);
+    let space = robot
+        .model
+        .space(&robot.robot, group, query.template.clone())?;
+    let validity = robot.model.validity(&space, world)?;
+    let start = space
+        .state_from_coordinates(&query.start)
+        .map_err(|e| rename(e, "query.start"))?;
+    let goal = space
+        .state_from_coordinates(&query.goal)
+        .map_err(|e| rename(e, "query.goal"))?;
+    Problem::new(file.name, space, validity, start, goal, file.planner)
+}
+
+/// The names of the joints an arm state's coordinates are positions of.
+pub(super) fn joint_names(arm: &ByEmbedding<Arm>) -> Vec<String> {
+    super::arm_model::joint_names(arm)
+}
