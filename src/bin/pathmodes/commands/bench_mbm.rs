@@ -112,9 +112,12 @@ pub fn bench_mbm(args: BenchMbmArgs) -> anyhow::Result<()> {
     }
     let mut scenarios = BTreeMap::new();
     for name in results.iter().map(|r| r.scenario.clone()) {
-        if !scenarios.contains_key(&name) {
-            let mine: Vec<&ProblemResult> = results.iter().filter(|r| r.scenario == name).collect();
-            scenarios.insert(name, summarize(&mine));
+        if let std::collections::btree_map::Entry::Vacant(slot) = scenarios.entry(name) {
+            let mine: Vec<&ProblemResult> = results
+                .iter()
+                .filter(|r| &r.scenario == slot.key())
+                .collect();
+            slot.insert(summarize(&mine));
         }
     }
     let report = Report {
