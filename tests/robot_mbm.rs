@@ -91,3 +91,24 @@ fn ur5_hulls_are_conservative_in_table_under_pick() {
         "{bad:?}"
     );
 }
+
+/// The spherized models are conservative but close: every Panda start state is free with
+/// them, and all but a few UR5 ones (the folded `table_under_pick` pose, whose upper-arm
+/// spheres graze the table).
+#[test]
+fn start_states_are_free_with_spheres() {
+    let (n, bad) = all_start_states_free("panda", CollisionModel::Spheres);
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::Spheres);
+    assert!(
+        bad.len() * 100 <= n,
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
