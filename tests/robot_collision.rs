@@ -149,11 +149,11 @@ fn panda_reaching_round_hits_the_bookshelf_naming_the_shelf() {
             let [shoulder, elbow] = reaches[k / 72];
             let turn = -2.9 + 5.8 * (k % 72) as f64 / 71.0;
             let state = vec![turn, shoulder, 0.0, elbow, 0.0, 1.6, 0.0];
-            if let Some(Contact::World { link, obstacle }) = validity.contact(&state) {
-                if shelf.contains(&obstacle) {
-                    hit = Some((link, obstacle, state));
-                    break;
-                }
+            if let Some(Contact::World { link, obstacle }) = validity.contact(&state)
+                && shelf.contains(&obstacle)
+            {
+                hit = Some((link, obstacle, state));
+                break;
             }
         }
         let (link, obstacle, state) =
