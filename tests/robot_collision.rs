@@ -22,7 +22,7 @@ fn self_report(name: &str, model: CollisionModel, q: &[f64]) -> Option<String> {
     let robot = shared_robot(name)?;
     let collider = robot.collider(model);
     let poses = forward_kinematics(&robot.robot, q);
-    let contact = collider.self_contact(&poses, &mut Vec::new());
+    let contact = collider.self_contact(&poses, &mut Default::default());
     Some(contact.map_or("free".into(), |c| collider.describe(c, &World::empty())))
 }
 

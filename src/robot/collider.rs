@@ -30,6 +30,28 @@ pub enum Contact {
     },
 }
 
+/// Buffers a collision query fills (world poses and bounding-sphere centres of the
+/// links and shapes); reuse one per thread to allocate nothing after the first query.
+#[derive(Clone, Debug, Default)]
+pub struct CollisionScratch {
+    links: Vec<Pose>,
+    link_centers: Vec<Vector>,
+    shapes: Vec<Pose>,
+    shape_centers: Vec<Vector>,
+}
+
+impl CollisionScratch {
+    /// Empty buffers.
+    pub const fn new() -> Self {
+        Self {
+            links: Vec::new(),
+            link_centers: Vec::new(),
+            shapes: Vec::new(),
+            shape_centers: Vec::new(),
+        }
+    }
+}
+
 /// The collision shapes of a robot's links and the link pairs to check against each
 /// other.
 ///
@@ -164,7 +186,7 @@ impl RobotCollider {
         &self,
         poses: &[Isometry3<f64>],
         world: &World,
-        scratch: &mut Vec<Pose>,
+        scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         self.place(poses, scratch);
         self.world_contact_placed(world, scratch)
@@ -175,7 +197,7 @@ impl RobotCollider {
     pub fn self_contact(
         &self,
         poses: &[Isometry3<f64>],
-        scratch: &mut Vec<Pose>,
+        scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         self.place(poses, scratch);
         self.self_contact_placed(scratch)
@@ -186,7 +208,7 @@ impl RobotCollider {
         &self,
         poses: &[Isometry3<f64>],
         world: &World,
-        scratch: &mut Vec<Pose>,
+        scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         self.place(poses, scratch);
         self.world_contact_placed(world, scratch)
@@ -208,32 +230,50 @@ impl RobotCollider {
         }
     }
 
-    /// World poses of every shape (scratch layout: link poses first, then shapes).
-    fn place(&self, poses: &[Isometry3<f64>], scratch: &mut Vec<Pose>) {
-        scratch.clear();
-        scratch.resize(self.link_spheres.len() + self.shapes.len(), Pose::IDENTITY);
-        let (links, shapes) = scratch.split_at_mut(self.link_spheres.len());
+    /// World poses and bounding-sphere centres of every link with shapes and every shape.
+    fn place(&self, poses: &[Isometry3<f64>], scratch: &mut CollisionScratch) {
+        let n = self.link_spheres.len();
+        scratch.links.resize(n, Pose::IDENTITY);
+        scratch.link_centers.resize(n, Vector::ZERO);
+        scratch.shapes.resize(self.shapes.len(), Pose::IDENTITY);
+        scratch
+            .shape_centers
+            .resize(self.shapes.len(), Vector::ZERO);
         for &l in &self.links_with_shapes {
-            links[l] = pose_to_parry(&poses[l]);
+            let pose = pose_to_parry(&poses[l]);
+            scratch.links[l] = pose;
+            scratch.link_centers[l] = pose.transform_point(self.link_spheres[l].0);
         }
-        for (s, out) in self.shapes.iter().zip(shapes) {
-            *out = links[s.link] * s.local;
+        for (k, s) in self.shapes.iter().enumerate() {
+            let link = &scratch.links[s.link];
+            if s.is_ball {
+                // A ball's orientation does not matter: place its centre only.
+                let c = link.transform_point(s.local.translation);
+                scratch.shapes[k] = Pose::from_translation(c);
+                scratch.shape_centers[k] = c;
+            } else {
+                let pose = *link * s.local;
+                scratch.shapes[k] = pose;
+                scratch.shape_centers[k] = pose.transform_point(s.center);
+            }
         }
     }
 
-    fn world_contact_placed(&self, world: &World, scratch: &[Pose]) -> Option<Contact> {
+    fn world_contact_placed(&self, world: &World, scratch: &CollisionScratch) -> Option<Contact> {
         if world.is_empty() {
             return None;
         }
-        let (links, shapes) = scratch.split_at(self.link_spheres.len());
         for &l in &self.links_with_shapes {
-            let (c, r) = self.link_spheres[l];
             let (a, b) = self.ranges[l];
-            if b - a > 1 && !world.touches_box(&sphere_box(links[l].transform_point(c), r)) {
+            if b - a > 1
+                && !world.touches_box(&sphere_box(scratch.link_centers[l], self.link_spheres[l].1))
+            {
                 continue;
             }
-            for (s, pose) in self.shapes[a..b].iter().zip(&shapes[a..b]) {
-                let aabb = sphere_box(pose.transform_point(s.center), s.radius);
+            for k in a..b {
+                let s = &self.shapes[k];
+                let pose = &scratch.shapes[k];
+                let aabb = sphere_box(scratch.shape_centers[k], s.radius);
                 let mut found = None;
                 world.any_in_box(&aabb, |i| {
                     let o = &world.obstacles()[i];
@@ -255,20 +295,30 @@ impl RobotCollider {
         None
     }
 
-    fn self_contact_placed(&self, scratch: &[Pose]) -> Option<Contact> {
-        let (links, shapes) = scratch.split_at(self.link_spheres.len());
+    fn self_contact_placed(&self, scratch: &CollisionScratch) -> Option<Contact> {
+        let centers = &scratch.shape_centers;
         for &(a, b) in &self.self_pairs {
-            let (ca, ra) = self.link_spheres[a];
-            let (cb, rb) = self.link_spheres[b];
-            let gap = links[a].transform_point(ca) - links[b].transform_point(cb);
+            let ra = self.link_spheres[a].1;
+            let rb = self.link_spheres[b].1;
+            let gap = scratch.link_centers[a] - scratch.link_centers[b];
             if gap.length_squared() > (ra + rb) * (ra + rb) {
                 continue;
             }
             let (a0, a1) = self.ranges[a];
             let (b0, b1) = self.ranges[b];
             for i in a0..a1 {
+                let (ci, ri) = (centers[i], self.shapes[i].radius);
                 for j in b0..b1 {
-                    if shapes_touch(&self.shapes[i], &shapes[i], &self.shapes[j], &shapes[j]) {
+                    let reach = ri + self.shapes[j].radius;
+                    if (ci - centers[j]).length_squared() > reach * reach {
+                        continue;
+                    }
+                    if shapes_touch(
+                        &self.shapes[i],
+                        &scratch.shapes[i],
+                        &self.shapes[j],
+                        &scratch.shapes[j],
+                    ) {
                         return Some(Contact::SelfCollision { a, b });
                     }
                 }
@@ -278,12 +328,8 @@ impl RobotCollider {
     }
 }
 
+/// Whether two shapes whose bounding spheres overlap touch.
 fn shapes_touch(s1: &LinkShape, p1: &Pose, s2: &LinkShape, p2: &Pose) -> bool {
-    let gap = p1.transform_point(s1.center) - p2.transform_point(s2.center);
-    let reach = s1.radius + s2.radius;
-    if gap.length_squared() > reach * reach {
-        return false;
-    }
     if s1.is_ball && s2.is_ball {
         return true;
     }

@@ -11,7 +11,7 @@ mod model;
 mod srdf;
 mod urdf;
 
-pub use collider::{Contact, RobotCollider};
+pub use collider::{CollisionScratch, Contact, RobotCollider};
 pub use group::ArmGroup;
 pub use kinematics::{
     forward_kinematics, forward_kinematics_into, joint_position, joint_transform,

@@ -2,10 +2,9 @@
 
 use super::StateValidity;
 use crate::collision::World;
-use crate::robot::{Contact, RobotCollider};
+use crate::robot::{CollisionScratch, Contact, RobotCollider};
 use crate::space::{Arm, ArmState, StateSpace};
 use nalgebra::Isometry3;
-use parry3d::math::Pose;
 use std::cell::RefCell;
 use std::sync::Arc;
 
@@ -47,10 +46,10 @@ pub struct ArmValidity {
 }
 
 /// Per-thread buffers: configuration, link poses, shape poses.
-type Scratch = (Vec<f64>, Vec<Isometry3<f64>>, Vec<Pose>);
+type Scratch = (Vec<f64>, Vec<Isometry3<f64>>, CollisionScratch);
 
 thread_local! {
-    static SCRATCH: RefCell<Scratch> = const { RefCell::new((Vec::new(), Vec::new(), Vec::new())) };
+    static SCRATCH: RefCell<Scratch> = const { RefCell::new((Vec::new(), Vec::new(), CollisionScratch::new())) };
 }
 
 impl ArmValidity {

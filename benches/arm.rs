@@ -1,0 +1,175 @@
+//! URDF arm kinematics and collision checks on the shared Panda (../shared/data).
+//!
+//! - `arm/panda_fk`: forward kinematics of every link at one configuration
+//!   (target ≤ 1 µs).
+//! - `arm/panda_check/{meshes,exact_meshes,spheres}/{start,random}`: one state check
+//!   (limits, self-collision, world collision) of a Panda configuration in the
+//!   MotionBenchMaker scene `bookshelf_small_panda/scene0001` — its start state (free, so
+//!   every pair is looked at), and random configurations (a mix of free and colliding).
+//!   Targets: ≤ 20 µs with meshes, ≤ 2 µs with spheres.
+//!
+//! Times are the benchmark thread's **CPU time** (`CLOCK_THREAD_CPUTIME_ID`), not wall
+//! time, so that other processes on a loaded machine do not count. Run with
+//! `cargo bench --bench arm`. Without the shared data it prints a note and measures
+//! nothing.
+
+use criterion::measurement::{Measurement, ValueFormatter};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use pathmodes::collision::World;
+use pathmodes::io::load_moveit_scene;
+use pathmodes::prelude::*;
+use pathmodes::robot::{
+    ArmGroup, CollisionModel, Robot, RobotCollider, Srdf, forward_kinematics_into,
+};
+use pathmodes::space::{Arm, PlannerRng};
+use pathmodes::validity::ArmValidity;
+use rand::SeedableRng;
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The calling thread's CPU time in nanoseconds.
+fn thread_cpu_ns() -> u64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid timespec for the call to fill.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64
+}
+
+/// Criterion measurement of thread CPU time.
+struct CpuTime;
+
+impl Measurement for CpuTime {
+    type Intermediate = u64;
+    type Value = u64;
+    fn start(&self) -> u64 {
+        thread_cpu_ns()
+    }
+    fn end(&self, start: u64) -> u64 {
+        thread_cpu_ns() - start
+    }
+    fn add(&self, a: &u64, b: &u64) -> u64 {
+        a + b
+    }
+    fn zero(&self) -> u64 {
+        0
+    }
+    fn to_f64(&self, v: &u64) -> f64 {
+        *v as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        &Nanoseconds
+    }
+}
+
+/// Formats nanoseconds as ns / µs / ms.
+struct Nanoseconds;
+
+impl ValueFormatter for Nanoseconds {
+    fn scale_values(&self, typical: f64, values: &mut [f64]) -> &'static str {
+        let (factor, unit) = if typical < 1e3 {
+            (1.0, "ns (cpu)")
+        } else if typical < 1e6 {
+            (1e-3, "µs (cpu)")
+        } else {
+            (1e-6, "ms (cpu)")
+        };
+        values.iter_mut().for_each(|v| *v *= factor);
+        unit
+    }
+    fn scale_throughputs(&self, _: f64, _: &Throughput, values: &mut [f64]) -> &'static str {
+        values.iter_mut().for_each(|v| *v = 1e9 / *v);
+        "elements/s"
+    }
+    fn scale_for_machines(&self, _: &mut [f64]) -> &'static str {
+        "ns"
+    }
+}
+
+fn shared(relative: &str) -> Option<PathBuf> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data")
+        .join(relative);
+    if path.exists() {
+        Some(path)
+    } else {
+        eprintln!("SKIPPED: {} is missing", path.display());
+        None
+    }
+}
+
+/// The start joint values of the request (Panda joints 1–7, in order).
+fn start_state(request: &Path) -> Vec<f64> {
+    let text = std::fs::read_to_string(request).unwrap();
+    let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text).unwrap();
+    let positions = &yaml["start_state"]["joint_state"]["position"];
+    (0..7).map(|i| positions[i].as_f64().unwrap()).collect()
+}
+
+fn bench_arm(c: &mut Criterion<CpuTime>) {
+    let (Some(dir), Some(problem)) = (
+        shared("robots/panda"),
+        shared("mbm/panda/bookshelf_small_panda"),
+    ) else {
+        return;
+    };
+    let robot = Arc::new(Robot::from_urdf_file(&dir.join("panda.urdf")).unwrap());
+    let spheres = Robot::from_urdf_file(&dir.join("panda_spherized.urdf")).unwrap();
+    let srdf = Srdf::from_file(&dir.join("panda.srdf")).unwrap();
+    let group = ArmGroup::from_srdf(&robot, &srdf, "panda_arm").unwrap();
+    let arm = Arc::new(Arm::new(robot.clone(), group).unwrap());
+    let scene = load_moveit_scene(&problem.join("scene0001.yaml")).unwrap();
+    let world = Arc::new(World::from_specs(&scene.obstacles, Path::new(".")).unwrap());
+    let start = start_state(&problem.join("request0001.yaml"));
+    let mut rng = PlannerRng::seed_from_u64(1);
+    let random: Vec<Vec<f64>> = (0..1024).map(|_| arm.sample_uniform(&mut rng)).collect();
+
+    let mut group = c.benchmark_group("arm");
+    let mut poses = Vec::new();
+    let mut k = 0;
+    group.bench_function("panda_fk", |b| {
+        b.iter(|| {
+            k = (k + 1) % random.len();
+            forward_kinematics_into(&robot, black_box(&random[k]), &mut poses);
+            black_box(&poses);
+        })
+    });
+    let models = [
+        ("meshes", CollisionModel::Meshes { exact: false }),
+        ("exact_meshes", CollisionModel::Meshes { exact: true }),
+        ("spheres", CollisionModel::Spheres),
+    ];
+    for (name, model) in models {
+        let geometry = if model == CollisionModel::Spheres {
+            &spheres
+        } else {
+            &robot
+        };
+        let collider = RobotCollider::with_geometry(&robot, geometry, model, Some(&srdf)).unwrap();
+        let validity = ArmValidity::new(arm.clone(), Arc::new(collider), world.clone());
+        assert!(validity.is_valid(&start), "{name}: the start state is free");
+        let free = random.iter().filter(|s| validity.is_valid(s)).count();
+        eprintln!("{name}: {free} of {} random states free", random.len());
+        group.bench_function(format!("panda_check/{name}/start"), |b| {
+            b.iter(|| black_box(validity.is_valid(black_box(&start))))
+        });
+        let mut k = 0;
+        group.bench_function(format!("panda_check/{name}/random"), |b| {
+            b.iter(|| {
+                k = (k + 1) % random.len();
+                black_box(validity.is_valid(black_box(&random[k])))
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().with_measurement(CpuTime).sample_size(50).measurement_time(std::time::Duration::from_secs(3));
+    targets = bench_arm
+}
+criterion_main!(benches);
