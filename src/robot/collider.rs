@@ -306,19 +306,19 @@ impl RobotCollider {
             }
             let (a0, a1) = self.ranges[a];
             let (b0, b1) = self.ranges[b];
-            for i in a0..a1 {
-                let (ci, ri) = (centers[i], self.shapes[i].radius);
-                for j in b0..b1 {
-                    let reach = ri + self.shapes[j].radius;
-                    if (ci - centers[j]).length_squared() > reach * reach {
+            let side = |lo: usize, hi: usize| {
+                self.shapes[lo..hi]
+                    .iter()
+                    .zip(&centers[lo..hi])
+                    .zip(&scratch.shapes[lo..hi])
+            };
+            for ((si, ci), pi) in side(a0, a1) {
+                for ((sj, cj), pj) in side(b0, b1) {
+                    let reach = si.radius + sj.radius;
+                    if (*ci - *cj).length_squared() > reach * reach {
                         continue;
                     }
-                    if shapes_touch(
-                        &self.shapes[i],
-                        &scratch.shapes[i],
-                        &self.shapes[j],
-                        &scratch.shapes[j],
-                    ) {
+                    if shapes_touch(si, pi, sj, pj) {
                         return Some(Contact::SelfCollision { a, b });
                     }
                 }
