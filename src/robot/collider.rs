@@ -2,6 +2,7 @@
 
 use super::link_shapes::{CollisionModel, LinkShape, build_link_shapes, pose_to_parry};
 use super::model::Robot;
+use super::obb::Obb;
 use super::srdf::Srdf;
 use crate::collision::World;
 use crate::error::Result;
@@ -275,8 +276,14 @@ impl RobotCollider {
                 let pose = &scratch.shapes[k];
                 let aabb = sphere_box(scratch.shape_centers[k], s.radius);
                 let mut found = None;
+                let obb = (!s.is_ball).then(|| Obb::new(&s.local_aabb, pose));
                 world.any_in_box(&aabb, |i| {
                     let o = &world.obstacles()[i];
+                    if let Some(obb) = &obb
+                        && obb.apart(&Obb::new(&o.shape.compute_local_aabb(), &o.pose))
+                    {
+                        return false;
+                    }
                     let pos12 = pose.inv_mul(&o.pose);
                     let hit = touch(&pos12, &*s.shape, &*o.shape)
                         && s.exact
@@ -332,6 +339,9 @@ impl RobotCollider {
 fn shapes_touch(s1: &LinkShape, p1: &Pose, s2: &LinkShape, p2: &Pose) -> bool {
     if s1.is_ball && s2.is_ball {
         return true;
+    }
+    if Obb::new(&s1.local_aabb, p1).apart(&Obb::new(&s2.local_aabb, p2)) {
+        return false;
     }
     let pos12 = p1.inv_mul(p2);
     if !touch(&pos12, &*s1.shape, &*s2.shape) {

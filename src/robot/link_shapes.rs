@@ -4,6 +4,7 @@ use super::model::{LinkGeometry, Robot};
 use crate::collision::mesh::load_mesh;
 use crate::error::{Error, Result};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use parry3d::bounding_volume::Aabb;
 use parry3d::math::{Pose, Rotation, Vector};
 use parry3d::shape::SharedShape;
 use std::collections::HashMap;
@@ -58,6 +59,8 @@ pub struct LinkShape {
     pub radius: f32,
     /// Whether the shape is a ball (its bounding sphere is the shape itself).
     pub is_ball: bool,
+    /// The shape's bounding box in its own frame.
+    pub local_aabb: Aabb,
     /// With [`CollisionModel::Meshes`]` { exact: true }`, the triangle mesh that decides
     /// when `shape` (its convex hull) touches something.
     pub exact: Option<SharedShape>,
@@ -171,6 +174,7 @@ pub(crate) fn build_link_shapes(
                 link,
                 kind,
                 is_ball: shape.as_ball().is_some(),
+                local_aabb: shape.compute_local_aabb(),
                 shape,
                 local: pose_to_parry(&frame),
                 center: sphere.center,

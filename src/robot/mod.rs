@@ -8,6 +8,7 @@ mod kinematics;
 mod link_shapes;
 mod mesh_path;
 mod model;
+mod obb;
 mod srdf;
 mod urdf;
 
