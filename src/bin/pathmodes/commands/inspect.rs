@@ -5,6 +5,8 @@ use crate::cli::InspectArgs;
 use pathmodes::Error;
 use pathmodes::robot::{JointKind, LinkGeometry, Robot, forward_kinematics};
 use serde_json::{Map, Value, json};
+use std::fmt::Write as _;
+use std::io::Write as _;
 
 /// `pathmodes inspect`.
 pub fn inspect(args: InspectArgs) -> anyhow::Result<()> {
@@ -29,15 +31,16 @@ pub fn inspect(args: InspectArgs) -> anyhow::Result<()> {
         }
         None => None,
     };
-    if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&as_json(&robot, poses.as_deref()))?
-        );
+    let text = if args.json {
+        serde_json::to_string_pretty(&as_json(&robot, poses.as_deref()))? + "\n"
     } else {
-        print_text(&robot, poses.as_deref());
+        text_report(&robot, poses.as_deref())
+    };
+    // A reader that stops early (`| head`) is not an error.
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
     }
-    Ok(())
 }
 
 fn parse_q(text: &str) -> Result<Vec<f64>, Error> {
@@ -88,27 +91,33 @@ fn limits_text(robot: &Robot, j: usize) -> String {
     s
 }
 
-fn print_text(robot: &Robot, poses: Option<&[nalgebra::Isometry3<f64>]>) {
-    println!(
+fn text_report(robot: &Robot, poses: Option<&[nalgebra::Isometry3<f64>]>) -> String {
+    let mut out = String::new();
+    macro_rules! line {
+        ($($t:tt)*) => {{
+            let _ = writeln!(out, $($t)*);
+        }};
+    }
+    line!(
         "robot {:?}: {} links, {} joints, {} movable",
         robot.name(),
         robot.links().len(),
         robot.joints().len(),
         robot.dof()
     );
-    println!("movable joints (the order of --q):");
+    line!("movable joints (the order of --q):");
     for (i, &j) in robot.movable_joints().iter().enumerate() {
         let joint = &robot.joints()[j];
-        println!(
+        line!(
             "  {i:>2} {:<32} {:<10} {}",
             joint.name,
             joint.kind.as_str(),
             limits_text(robot, j)
         );
     }
-    println!("joints:");
+    line!("joints:");
     for (j, joint) in robot.joints().iter().enumerate() {
-        println!(
+        line!(
             "  {:<32} {:<10} {} -> {} {}",
             joint.name,
             joint.kind.as_str(),
@@ -117,7 +126,7 @@ fn print_text(robot: &Robot, poses: Option<&[nalgebra::Isometry3<f64>]>) {
             limits_text(robot, j)
         );
     }
-    println!("links:");
+    line!("links:");
     for (l, link) in robot.links().iter().enumerate() {
         let shapes: Vec<String> = link
             .collisions
@@ -128,7 +137,7 @@ fn print_text(robot: &Robot, poses: Option<&[nalgebra::Isometry3<f64>]>) {
             let t = p[l].translation.vector;
             format!(" at [{:.6}, {:.6}, {:.6}]", t.x, t.y, t.z)
         });
-        println!(
+        line!(
             "  {:<32}{} {}",
             link.name,
             pose.unwrap_or_default(),
@@ -139,6 +148,7 @@ fn print_text(robot: &Robot, poses: Option<&[nalgebra::Isometry3<f64>]>) {
             }
         );
     }
+    out
 }
 
 fn as_json(robot: &Robot, poses: Option<&[nalgebra::Isometry3<f64>]>) -> Value {
