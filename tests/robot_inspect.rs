@@ -24,15 +24,16 @@ const URDF: &str = r#"<robot name="elbow">
   <link name="wrist_link"/>
 </robot>"#;
 
-fn urdf_file() -> String {
-    let path = common::scratch("inspect").join("elbow.urdf");
+/// The URDF written to a folder of its own per test (tests run in parallel).
+fn urdf_file(test: &str) -> String {
+    let path = common::scratch(&format!("inspect-{test}")).join("elbow.urdf");
     std::fs::write(&path, URDF).unwrap();
     path.to_string_lossy().into_owned()
 }
 
 #[test]
 fn inspect_lists_links_joints_limits_and_geometry() {
-    let file = urdf_file();
+    let file = urdf_file("lists_links_");
     let o = pathmodes(&["inspect", &file]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
@@ -58,7 +59,7 @@ fn inspect_lists_links_joints_limits_and_geometry() {
 
 #[test]
 fn inspect_q_json_gives_every_link_pose() {
-    let file = urdf_file();
+    let file = urdf_file("q_json_gives");
     let o = pathmodes(&["inspect", &file, "--q", "1.5707963267948966,-0.5", "--json"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -94,7 +95,7 @@ fn inspect_q_json_gives_every_link_pose() {
 
 #[test]
 fn inspect_rejects_a_wrong_number_of_values() {
-    let file = urdf_file();
+    let file = urdf_file("rejects_a_wr");
     let o = pathmodes(&["inspect", &file, "--q", "0.1"]);
     assert_eq!(o.status.code(), Some(3));
     let err = String::from_utf8_lossy(&o.stderr);
