@@ -21,12 +21,7 @@ fn all_start_states_free(name: &str, model: CollisionModel) -> (usize, Vec<Strin
         let (names, positions) = start_state(request);
         let q = robot.configuration(&names, &positions);
         let validity = robot.validity(collider.clone(), scene_world(scene), q.clone());
-        let state: Vec<f64> = robot
-            .group
-            .variables(&robot.robot)
-            .iter()
-            .map(|&v| q[v])
-            .collect();
+        let state = validity.arm().state_of(&q);
         if let Some(why) = validity.collision_report(&state) {
             bad.push(format!("{scenario} {}: {why}", request.display()));
         }

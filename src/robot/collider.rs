@@ -152,6 +152,26 @@ impl RobotCollider {
         })
     }
 
+    /// The collider of `model` for the robot read from `urdf`: its own geometry for
+    /// meshes; for [`CollisionModel::Spheres`], the geometry of `<stem>_spherized.urdf`
+    /// in the same folder (e.g. `panda_spherized.urdf` next to `panda.urdf`).
+    pub fn for_model(
+        robot: &Robot,
+        urdf: &std::path::Path,
+        model: CollisionModel,
+        srdf: Option<&Srdf>,
+    ) -> Result<Self> {
+        match model {
+            CollisionModel::Spheres => {
+                let stem = urdf.file_stem().unwrap_or_default().to_string_lossy();
+                let path = urdf.with_file_name(format!("{stem}_spherized.urdf"));
+                let spheres = Robot::from_urdf_file(&path)?;
+                Self::with_geometry(robot, &spheres, model, srdf)
+            }
+            CollisionModel::Meshes { .. } => Self::new(robot, model, srdf),
+        }
+    }
+
     /// The model the shapes were built for.
     pub fn model(&self) -> CollisionModel {
         self.model

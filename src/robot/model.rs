@@ -263,6 +263,60 @@ impl Robot {
             .collect()
     }
 
+    /// `base` (a full configuration) with the joints called `names[k]` set to
+    /// `positions[k]`, as in a MoveIt joint state. Names of fixed and mimic joints are
+    /// skipped (they have no value of their own: the shared Panda's fingers are fixed);
+    /// an unknown name or a count mismatch is an error.
+    ///
+    /// ```
+    /// use pathmodes::robot::Robot;
+    /// let urdf = r#"<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+    ///   <joint name="turn" type="continuous"><parent link="a"/><child link="b"/></joint>
+    ///   <joint name="weld" type="fixed"><parent link="b"/><child link="c"/></joint></robot>"#;
+    /// let robot = Robot::from_urdf_str(urdf, std::path::Path::new(".")).unwrap();
+    /// let names = ["weld".to_string(), "turn".to_string()];
+    /// let q = robot.configuration_from_pairs(&names, &[0.3, 1.5], &[0.0]).unwrap();
+    /// assert_eq!(q, [1.5]);
+    /// assert!(robot.configuration_from_pairs(&["elbow".to_string()], &[1.0], &[0.0]).is_err());
+    /// ```
+    pub fn configuration_from_pairs(
+        &self,
+        names: &[String],
+        positions: &[f64],
+        base: &[f64],
+    ) -> crate::Result<Vec<f64>> {
+        self.check_configuration(base)?;
+        if names.len() != positions.len() {
+            return Err(crate::Error::InvalidProblem {
+                message: format!(
+                    "a joint state with {} names and {} positions",
+                    names.len(),
+                    positions.len()
+                ),
+            });
+        }
+        let mut q = base.to_vec();
+        for (name, &x) in names.iter().zip(positions) {
+            let joint = self
+                .joint(name)
+                .ok_or_else(|| crate::Error::BadJointReference {
+                    robot: self.name.clone(),
+                    referrer: "the joint state".into(),
+                    joint: name.clone(),
+                    problem: "which is not defined".into(),
+                })?;
+            if let Some(v) = joint.variable {
+                if !x.is_finite() {
+                    return Err(crate::Error::InvalidProblem {
+                        message: format!("joint {name:?} has the non-finite position {x}"),
+                    });
+                }
+                q[v] = x;
+            }
+        }
+        Ok(q)
+    }
+
     /// A configuration with every movable joint at zero, clamped into its limits.
     pub fn neutral_configuration(&self) -> Vec<f64> {
         self.movable

@@ -175,6 +175,12 @@ impl Arm {
         }
     }
 
+    /// The group's values in a full configuration (one value per movable joint of the
+    /// robot): the state of the arm at that configuration.
+    pub fn state_of(&self, configuration: &[f64]) -> ArmState {
+        self.variables.iter().map(|&v| configuration[v]).collect()
+    }
+
     /// World poses of every link at `state`, into `poses`.
     pub fn link_poses_into(
         &self,

@@ -66,16 +66,13 @@ impl SharedRobot {
         ArmValidity::new(Arc::new(arm), collider, Arc::new(world))
     }
 
-    /// A full configuration from joint name/position pairs (unknown or non-movable joints,
-    /// such as the Panda's fixed fingers, are skipped; missing ones are 0).
+    /// A full configuration from joint name/position pairs (fixed joints, such as the
+    /// Panda's fingers, are skipped; missing ones are 0).
     pub fn configuration(&self, names: &[String], positions: &[f64]) -> Vec<f64> {
-        let mut q = self.robot.neutral_configuration();
-        for (name, x) in names.iter().zip(positions) {
-            if let Some(v) = self.robot.joint(name).and_then(|j| j.variable) {
-                q[v] = *x;
-            }
-        }
-        q
+        let base = self.robot.neutral_configuration();
+        self.robot
+            .configuration_from_pairs(names, positions, &base)
+            .unwrap()
     }
 }
 
