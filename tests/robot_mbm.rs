@@ -21,12 +21,7 @@ fn all_start_states_free(name: &str, model: CollisionModel) -> (usize, Vec<Strin
         let (names, positions) = start_state(request);
         let q = robot.configuration(&names, &positions);
         let validity = robot.validity(collider.clone(), scene_world(scene), q.clone());
-        let state: Vec<f64> = robot
-            .group
-            .variables(&robot.robot)
-            .iter()
-            .map(|&v| q[v])
-            .collect();
+        let state = validity.arm().state_of(&q);
         if let Some(why) = validity.collision_report(&state) {
             bad.push(format!("{scenario} {}: {why}", request.display()));
         }
@@ -89,5 +84,26 @@ fn ur5_hulls_are_conservative_in_table_under_pick() {
         bad.iter()
             .all(|b| b.starts_with("table_under_pick_ur5") && b.contains("forearm_link")),
         "{bad:?}"
+    );
+}
+
+/// The spherized models are conservative but close: every Panda start state is free with
+/// them, and all but a few UR5 ones (the folded `table_under_pick` pose, whose upper-arm
+/// spheres graze the table).
+#[test]
+fn start_states_are_free_with_spheres() {
+    let (n, bad) = all_start_states_free("panda", CollisionModel::Spheres);
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::Spheres);
+    assert!(
+        bad.len() * 100 <= n,
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
     );
 }

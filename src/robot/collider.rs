@@ -2,6 +2,7 @@
 
 use super::link_shapes::{CollisionModel, LinkShape, build_link_shapes, pose_to_parry};
 use super::model::Robot;
+use super::obb::Obb;
 use super::srdf::Srdf;
 use crate::collision::World;
 use crate::error::Result;
@@ -28,6 +29,28 @@ pub enum Contact {
         /// The obstacle's index in the world.
         obstacle: usize,
     },
+}
+
+/// Buffers a collision query fills (world poses and bounding-sphere centres of the
+/// links and shapes); reuse one per thread to allocate nothing after the first query.
+#[derive(Clone, Debug, Default)]
+pub struct CollisionScratch {
+    links: Vec<Pose>,
+    link_centers: Vec<Vector>,
+    shapes: Vec<Pose>,
+    shape_centers: Vec<Vector>,
+}
+
+impl CollisionScratch {
+    /// Empty buffers.
+    pub const fn new() -> Self {
+        Self {
+            links: Vec::new(),
+            link_centers: Vec::new(),
+            shapes: Vec::new(),
+            shape_centers: Vec::new(),
+        }
+    }
 }
 
 /// The collision shapes of a robot's links and the link pairs to check against each
@@ -129,6 +152,26 @@ impl RobotCollider {
         })
     }
 
+    /// The collider of `model` for the robot read from `urdf`: its own geometry for
+    /// meshes; for [`CollisionModel::Spheres`], the geometry of `<stem>_spherized.urdf`
+    /// in the same folder (e.g. `panda_spherized.urdf` next to `panda.urdf`).
+    pub fn for_model(
+        robot: &Robot,
+        urdf: &std::path::Path,
+        model: CollisionModel,
+        srdf: Option<&Srdf>,
+    ) -> Result<Self> {
+        match model {
+            CollisionModel::Spheres => {
+                let stem = urdf.file_stem().unwrap_or_default().to_string_lossy();
+                let path = urdf.with_file_name(format!("{stem}_spherized.urdf"));
+                let spheres = Robot::from_urdf_file(&path)?;
+                Self::with_geometry(robot, &spheres, model, srdf)
+            }
+            CollisionModel::Meshes { .. } => Self::new(robot, model, srdf),
+        }
+    }
+
     /// The model the shapes were built for.
     pub fn model(&self) -> CollisionModel {
         self.model
@@ -164,7 +207,7 @@ impl RobotCollider {
         &self,
         poses: &[Isometry3<f64>],
         world: &World,
-        scratch: &mut Vec<Pose>,
+        scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         self.place(poses, scratch);
         self.world_contact_placed(world, scratch)
@@ -175,7 +218,7 @@ impl RobotCollider {
     pub fn self_contact(
         &self,
         poses: &[Isometry3<f64>],
-        scratch: &mut Vec<Pose>,
+        scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         self.place(poses, scratch);
         self.self_contact_placed(scratch)
@@ -186,7 +229,7 @@ impl RobotCollider {
         &self,
         poses: &[Isometry3<f64>],
         world: &World,
-        scratch: &mut Vec<Pose>,
+        scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         self.place(poses, scratch);
         self.world_contact_placed(world, scratch)
@@ -208,35 +251,59 @@ impl RobotCollider {
         }
     }
 
-    /// World poses of every shape (scratch layout: link poses first, then shapes).
-    fn place(&self, poses: &[Isometry3<f64>], scratch: &mut Vec<Pose>) {
-        scratch.clear();
-        scratch.resize(self.link_spheres.len() + self.shapes.len(), Pose::IDENTITY);
-        let (links, shapes) = scratch.split_at_mut(self.link_spheres.len());
+    /// World poses and bounding-sphere centres of every link with shapes and every shape.
+    fn place(&self, poses: &[Isometry3<f64>], scratch: &mut CollisionScratch) {
+        let n = self.link_spheres.len();
+        scratch.links.resize(n, Pose::IDENTITY);
+        scratch.link_centers.resize(n, Vector::ZERO);
+        scratch.shapes.resize(self.shapes.len(), Pose::IDENTITY);
+        scratch
+            .shape_centers
+            .resize(self.shapes.len(), Vector::ZERO);
         for &l in &self.links_with_shapes {
-            links[l] = pose_to_parry(&poses[l]);
+            let pose = pose_to_parry(&poses[l]);
+            scratch.links[l] = pose;
+            scratch.link_centers[l] = pose.transform_point(self.link_spheres[l].0);
         }
-        for (s, out) in self.shapes.iter().zip(shapes) {
-            *out = links[s.link] * s.local;
+        for (k, s) in self.shapes.iter().enumerate() {
+            let link = &scratch.links[s.link];
+            if s.is_ball {
+                // A ball's orientation does not matter: place its centre only.
+                let c = link.transform_point(s.local.translation);
+                scratch.shapes[k] = Pose::from_translation(c);
+                scratch.shape_centers[k] = c;
+            } else {
+                let pose = *link * s.local;
+                scratch.shapes[k] = pose;
+                scratch.shape_centers[k] = pose.transform_point(s.center);
+            }
         }
     }
 
-    fn world_contact_placed(&self, world: &World, scratch: &[Pose]) -> Option<Contact> {
+    fn world_contact_placed(&self, world: &World, scratch: &CollisionScratch) -> Option<Contact> {
         if world.is_empty() {
             return None;
         }
-        let (links, shapes) = scratch.split_at(self.link_spheres.len());
         for &l in &self.links_with_shapes {
-            let (c, r) = self.link_spheres[l];
             let (a, b) = self.ranges[l];
-            if b - a > 1 && !world.touches_box(&sphere_box(links[l].transform_point(c), r)) {
+            if b - a > 1
+                && !world.touches_box(&sphere_box(scratch.link_centers[l], self.link_spheres[l].1))
+            {
                 continue;
             }
-            for (s, pose) in self.shapes[a..b].iter().zip(&shapes[a..b]) {
-                let aabb = sphere_box(pose.transform_point(s.center), s.radius);
+            for k in a..b {
+                let s = &self.shapes[k];
+                let pose = &scratch.shapes[k];
+                let aabb = sphere_box(scratch.shape_centers[k], s.radius);
                 let mut found = None;
+                let obb = (!s.is_ball).then(|| Obb::new(&s.local_aabb, pose));
                 world.any_in_box(&aabb, |i| {
                     let o = &world.obstacles()[i];
+                    if let Some(obb) = &obb
+                        && obb.apart(&Obb::new(&o.shape.compute_local_aabb(), &o.pose))
+                    {
+                        return false;
+                    }
                     let pos12 = pose.inv_mul(&o.pose);
                     let hit = touch(&pos12, &*s.shape, &*o.shape)
                         && s.exact
@@ -255,20 +322,30 @@ impl RobotCollider {
         None
     }
 
-    fn self_contact_placed(&self, scratch: &[Pose]) -> Option<Contact> {
-        let (links, shapes) = scratch.split_at(self.link_spheres.len());
+    fn self_contact_placed(&self, scratch: &CollisionScratch) -> Option<Contact> {
+        let centers = &scratch.shape_centers;
         for &(a, b) in &self.self_pairs {
-            let (ca, ra) = self.link_spheres[a];
-            let (cb, rb) = self.link_spheres[b];
-            let gap = links[a].transform_point(ca) - links[b].transform_point(cb);
+            let ra = self.link_spheres[a].1;
+            let rb = self.link_spheres[b].1;
+            let gap = scratch.link_centers[a] - scratch.link_centers[b];
             if gap.length_squared() > (ra + rb) * (ra + rb) {
                 continue;
             }
             let (a0, a1) = self.ranges[a];
             let (b0, b1) = self.ranges[b];
-            for i in a0..a1 {
-                for j in b0..b1 {
-                    if shapes_touch(&self.shapes[i], &shapes[i], &self.shapes[j], &shapes[j]) {
+            let side = |lo: usize, hi: usize| {
+                self.shapes[lo..hi]
+                    .iter()
+                    .zip(&centers[lo..hi])
+                    .zip(&scratch.shapes[lo..hi])
+            };
+            for ((si, ci), pi) in side(a0, a1) {
+                for ((sj, cj), pj) in side(b0, b1) {
+                    let reach = si.radius + sj.radius;
+                    if (*ci - *cj).length_squared() > reach * reach {
+                        continue;
+                    }
+                    if shapes_touch(si, pi, sj, pj) {
                         return Some(Contact::SelfCollision { a, b });
                     }
                 }
@@ -278,14 +355,13 @@ impl RobotCollider {
     }
 }
 
+/// Whether two shapes whose bounding spheres overlap touch.
 fn shapes_touch(s1: &LinkShape, p1: &Pose, s2: &LinkShape, p2: &Pose) -> bool {
-    let gap = p1.transform_point(s1.center) - p2.transform_point(s2.center);
-    let reach = s1.radius + s2.radius;
-    if gap.length_squared() > reach * reach {
-        return false;
-    }
     if s1.is_ball && s2.is_ball {
         return true;
+    }
+    if Obb::new(&s1.local_aabb, p1).apart(&Obb::new(&s2.local_aabb, p2)) {
+        return false;
     }
     let pos12 = p1.inv_mul(p2);
     if !touch(&pos12, &*s1.shape, &*s2.shape) {

@@ -8,10 +8,11 @@ mod kinematics;
 mod link_shapes;
 mod mesh_path;
 mod model;
+mod obb;
 mod srdf;
 mod urdf;
 
-pub use collider::{Contact, RobotCollider};
+pub use collider::{CollisionScratch, Contact, RobotCollider};
 pub use group::ArmGroup;
 pub use kinematics::{
     forward_kinematics, forward_kinematics_into, joint_position, joint_transform,
