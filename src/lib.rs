@@ -11,6 +11,7 @@ pub mod planners;
 pub mod problem;
 pub mod render;
 pub mod roadmap;
+pub mod robot;
 pub mod space;
 pub mod validity;
 

@@ -1,10 +1,12 @@
 //! One file per subcommand.
 
+mod bench_mbm;
 mod bench_paper;
 mod compress;
 mod export;
 mod render;
 mod bench_roadmap;
+mod inspect;
 mod report;
 mod run;
 mod threads;
@@ -25,6 +27,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Export(args)) => export::export(args),
         Some(Command::Compress(args)) => compress::compress(args),
         Some(Command::Render(args)) => render::render(args),
+        Some(Command::Inspect(args)) => inspect::inspect(args),
         Some(Command::Bench {
             which: BenchCommand::Paper(args),
         }) => {
@@ -36,6 +39,12 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         }) => {
             threads::use_threads(args.threads)?;
             bench_roadmap::bench_roadmap(args)
+        }
+        Some(Command::Bench {
+            which: BenchCommand::Mbm(args),
+        }) => {
+            threads::use_threads(args.threads)?;
+            bench_mbm::bench_mbm(args)
         }
     }
 }

@@ -1,4 +1,4 @@
-//! `pathmodes run FILE` and the default demo.
+//! `pathmodes run FILE` (or `run --urdf U --scene S --request R`) and the default demo.
 
 use super::report::print_mode_table;
 use crate::cli::RunArgs;
@@ -10,6 +10,7 @@ use pathmodes::io::{AnyProblem, load_problem, parse_problem, write_atomic};
 use pathmodes::{Estimator, ModeSet, Termination, with_problem};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
+use pathmodes::io::{ArmRobot, LoadedProblem, RobotFiles};
 
 /// The default demo problem: the paper's punctured sphere.
 const DEMO: &str = include_str!("../../../../worlds/sphere.toml");
@@ -17,7 +18,7 @@ const DEMO: &str = include_str!("../../../../worlds/sphere.toml");
 /// `pathmodes run`.
 pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
     let interrupt = interrupt::install();
-    let mut loaded = load_problem(&args.file)?;
+    let mut loaded = load(&args)?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
     }
@@ -57,11 +58,13 @@ pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
 /// Run the estimator on any problem, stopping when `interrupt` is raised, with progress
 /// on `bars`.
 pub fn estimate(problem: &AnyProblem, interrupt: &Arc<AtomicBool>, bars: &Bars) -> ModeSet {
-    with_problem!(problem, p => Estimator::new(p)
+    let mut set = with_problem!(problem, p => Estimator::new(p)
         .with_interrupt(interrupt.clone())
         .with_progress(bars.estimator())
         .run()
-        .to_mode_set(p))
+        .to_mode_set(p));
+    set.joint_names = problem.joint_names();
+    set
 }
 
 /// The error a finished run ends with: none when it found modes or stopped at a limit,
@@ -94,6 +97,20 @@ pub fn outcome(
         }
         .into()),
         _ => Ok(()),
+    }
+}
+
+/// The problem of a problem file, or of `--urdf` with MoveIt's scene and request.
+fn load(args: &RunArgs) -> anyhow::Result<LoadedProblem> {
+    match (&args.file, &args.urdf, &args.scene, &args.request) {
+        (Some(file), _, _, _) => Ok(load_problem(file)?),
+        (None, Some(urdf), Some(scene), Some(request)) => {
+            let files = RobotFiles::with_urdf(urdf.clone(), args.srdf.clone());
+            let robot = ArmRobot::load(&files, args.model.as_deref())?;
+            Ok(robot.moveit_problem(scene, request, args.group.as_deref())?)
+        }
+        // clap requires FILE or --urdf with --scene and --request.
+        _ => anyhow::bail!("give a problem file, or --urdf with --scene and --request"),
     }
 }
 
