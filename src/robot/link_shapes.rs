@@ -21,7 +21,8 @@ pub enum CollisionModel {
         /// Keep triangle meshes instead of their convex hulls.
         exact: bool,
     },
-    /// Collision spheres (a `*_spherized.urdf`): a fast, conservative approximation.
+    /// Collision spheres (a `*_spherized.urdf`): a fast approximation (the shared
+    /// models are close to the meshes but not strictly outside them).
     Spheres,
 }
 
@@ -38,6 +39,31 @@ impl CollisionModel {
             CollisionModel::Meshes { exact: false } => "meshes",
             CollisionModel::Meshes { exact: true } => "exact-meshes",
             CollisionModel::Spheres => "spheres",
+        }
+    }
+}
+
+impl std::str::FromStr for CollisionModel {
+    type Err = Error;
+
+    /// `"meshes"`, `"exact-meshes"` or `"spheres"` (the names of [`CollisionModel::as_str`]).
+    ///
+    /// ```
+    /// use pathmodes::robot::CollisionModel;
+    /// assert_eq!("spheres".parse::<CollisionModel>().unwrap(), CollisionModel::Spheres);
+    /// assert_eq!("exact-meshes".parse::<CollisionModel>().unwrap(), CollisionModel::Meshes { exact: true });
+    /// assert!("boxes".parse::<CollisionModel>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "meshes" => Ok(CollisionModel::Meshes { exact: false }),
+            "exact-meshes" => Ok(CollisionModel::Meshes { exact: true }),
+            "spheres" => Ok(CollisionModel::Spheres),
+            other => Err(Error::InvalidProblem {
+                message: format!(
+                    "unknown collision model {other:?}; known: meshes, exact-meshes, spheres"
+                ),
+            }),
         }
     }
 }
