@@ -26,6 +26,8 @@ fn all_start_states_free(name: &str, model: CollisionModel) -> (usize, Vec<Strin
             bad.push(format!("{scenario} {}: {why}", request.display()));
         }
     }
+    // 7 scenarios × 100 problems per robot.
+    assert_eq!(problems.len(), 700, "{name}");
     (problems.len(), bad)
 }
 
