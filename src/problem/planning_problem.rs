@@ -25,6 +25,10 @@ pub type Path<S> = Vec<<S as StateSpace>::State>;
 /// assert!(!p.check_motion(&[1.0, 5.0], &[9.0, 5.0]));
 /// assert!(p.check_motion(&[1.0, 1.0], &[9.0, 1.0]));
 /// ```
+///
+/// Cloning is cheap (checkers and validators are shared); a clone with other parameters
+/// runs the same problem with another seed or time limit.
+#[derive(Clone)]
 pub struct Problem<S: StateSpace> {
     /// Name of the problem (from its file).
     pub name: String,

@@ -1,0 +1,15 @@
+"""Multi-mode estimation: all the locally optimal, topologically distinct paths (modes)
+between a start and a goal.
+
+    >>> import pathmodes
+    >>> problem = pathmodes.load_problem("worlds/torus.toml")
+    >>> result = problem.run(seed=1)
+    >>> [round(m.cost, 3) for m in result.modes]   # doctest: +SKIP
+
+The planner is the Rust library `pathmodes`; a seed gives the same modes as
+`pathmodes run FILE --seed N`.
+"""
+
+from ._pathmodes import Mode, ModeSet, Problem, __version__, load_problem
+
+__all__ = ["Mode", "ModeSet", "Problem", "__version__", "load_problem"]

@@ -1,0 +1,126 @@
+"""Type stubs of the pathmodes Python API (the Rust extension pathmodes._pathmodes)."""
+
+from collections.abc import Callable, Mapping, Sequence
+from os import PathLike
+from typing import Any, Literal
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Termination = Literal["converged", "time_limit", "iterations", "interrupted"]
+
+def load_problem(path: str | PathLike[str]) -> Problem:
+    """Read and check a problem file (TOML).
+
+    Raises ValueError (with the message `pathmodes run` prints) for a file that does not
+    parse or a problem that makes no sense, OSError (FileNotFoundError, PermissionError)
+    when the file cannot be read.
+    """
+
+class Problem:
+    """A planning problem: a space, a validity checker, start, goal and planner parameters."""
+
+    @staticmethod
+    def custom(
+        *,
+        space: Literal["plane", "se2", "se3"] = "plane",
+        bounds: Sequence[Sequence[float]],
+        is_valid: Callable[[tuple[float, ...]], object],
+        start: Sequence[float] | npt.ArrayLike,
+        goal: Sequence[float] | npt.ArrayLike,
+        name: str = "custom",
+        planner: Mapping[str, Any] | None = None,
+        rotation_weight: float | None = None,
+    ) -> Problem:
+        """A problem whose validity checker is the Python callable `is_valid`.
+
+        `is_valid(state)` gets a state as a tuple of floats in the space's coordinates
+        (plane: (x, y); se2: (x, y, theta); se3: (x, y, z, qx, qy, qz, qw)) and returns
+        whether it is free (its truth value is used). Motions are checked by calling it
+        at states every `resolution` along a segment. Each call takes the GIL for the
+        call only; an exception it raises stops the run and is raised by `run`.
+
+        `bounds` has one [min, max] per position axis (2 for plane and se2, 3 for se3);
+        `rotation_weight` (se2/se3, default 1.0) is the distance of one radian of turning;
+        `planner` takes the keys of a problem file's [planner] table.
+        """
+
+    def run(
+        self,
+        seed: int | None = None,
+        time_limit: float | None = None,
+        max_cost_ratio: float | None = None,
+    ) -> ModeSet:
+        """Estimate the modes.
+
+        `seed`, `time_limit` (seconds) and `max_cost_ratio` override the problem's
+        [planner] values (seed 1 and no limit unless the file says otherwise), like the
+        CLI's flags. The GIL is released while planning; Ctrl-C stops the run, which
+        returns what it found with termination "interrupted".
+        """
+
+    def is_valid(self, state: Sequence[float] | npt.ArrayLike) -> bool:
+        """Whether the state with these coordinates is free (by the problem's checker)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def space(self) -> str:
+        """The space kind: plane, sphere, torus, mobius, klein, se2 or se3."""
+    @property
+    def start(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def goal(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def planner(self) -> dict[str, Any]:
+        """The planner parameters, defaults filled in."""
+
+class ModeSet:
+    """The modes a run found, cheapest first, and how the run ended."""
+
+    @property
+    def modes(self) -> list[Mode]: ...
+    @property
+    def termination(self) -> Termination: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def roadmap_vertices(self) -> int: ...
+    @property
+    def roadmap_edges(self) -> int: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def time_s(self) -> float: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def problem(self) -> str: ...
+    @property
+    def space(self) -> str: ...
+    @property
+    def joint_names(self) -> list[str] | None: ...
+    def to_json(self, path: str | PathLike[str]) -> None:
+        """Write the result in the format of `pathmodes run --json` (atomically)."""
+    def __len__(self) -> int: ...
+
+class Mode:
+    """One mode: a locally optimal path, densely interpolated."""
+
+    @property
+    def cost(self) -> float: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def states(self) -> npt.NDArray[np.float64]:
+        """Shape (n, dimension): the states in the space's coordinates."""
+    @property
+    def points(self) -> npt.NDArray[np.float64]:
+        """Shape (n, 3): the states' 3-D points (z = 0 on the plane)."""
+    @property
+    def label(self) -> str | None:
+        """The mode's homotopy class label where it can be computed exactly."""

@@ -1,0 +1,193 @@
+//! `Problem`: a planning problem from a file or from Python, and `load_problem`.
+
+use crate::callback::Callback;
+use crate::custom::{CustomSpec, custom_problem};
+use crate::errors::{to_py_err, value_error};
+use crate::mode_set::ModeSet;
+use crate::run::run_detached;
+use numpy::{IntoPyArray, PyArray1};
+use pathmodes::io::{AnyProblem, Scene};
+use pathmodes::problem::PlannerParams;
+use pathmodes::space::StateSpace;
+use pathmodes::with_problem;
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// A planning problem: a space, a validity checker, start, goal and planner parameters.
+///
+/// Get one from a problem file with `load_problem(path)`, or build one around your own
+/// collision checker with `Problem.custom(...)`; then `problem.run()`.
+#[pyclass(frozen, module = "pathmodes")]
+pub struct Problem {
+    inner: AnyProblem,
+    /// What the problem looks like (from its file), carried into results like the CLI's.
+    scene: Option<Scene>,
+    /// The Python validity checker of a custom problem.
+    callback: Option<Arc<Callback>>,
+}
+
+/// Read and check a problem file (TOML, see `worlds/`).
+///
+/// Raises ValueError for a file that does not parse or a problem that makes no sense
+/// (the message is the one `pathmodes run` prints), OSError when the file cannot be read.
+#[pyfunction]
+pub fn load_problem(path: PathBuf) -> PyResult<Problem> {
+    let loaded = pathmodes::io::load_problem(&path).map_err(to_py_err)?;
+    Ok(Problem {
+        inner: loaded.problem,
+        scene: Some(loaded.scene),
+        callback: None,
+    })
+}
+
+#[pymethods]
+impl Problem {
+    /// A problem whose validity checker is the Python callable `is_valid`.
+    ///
+    /// `is_valid(state)` gets a state as a tuple of floats in the space's coordinates
+    /// (plane: (x, y); se2: (x, y, θ); se3: (x, y, z, qx, qy, qz, qw)) and returns whether
+    /// it is free. Motions are checked by calling it at states every `resolution` along
+    /// each segment. Each call takes the GIL for the call only (see the README for its
+    /// cost); an exception it raises stops the run and is raised by `run`.
+    ///
+    /// `space` is "plane", "se2" or "se3", `bounds` one [min, max] per position axis;
+    /// `rotation_weight` (se2/se3, default 1.0) is the distance of one radian of turning;
+    /// `planner` takes the keys of a problem file's [planner] table.
+    #[staticmethod]
+    #[pyo3(signature = (*, space = "plane", bounds, is_valid, start, goal, name = "custom",
+                        planner = None, rotation_weight = None))]
+    #[allow(clippy::too_many_arguments)] // Python keyword arguments
+    fn custom(
+        py: Python<'_>,
+        space: &str,
+        bounds: Vec<[f64; 2]>,
+        is_valid: Bound<'_, PyAny>,
+        start: Vec<f64>,
+        goal: Vec<f64>,
+        name: &str,
+        planner: Option<Bound<'_, PyDict>>,
+        rotation_weight: Option<f64>,
+    ) -> PyResult<Problem> {
+        if !is_valid.is_callable() {
+            return Err(PyTypeError::new_err("is_valid must be callable"));
+        }
+        let params = planner_params(py, planner)?;
+        let callback = Arc::new(Callback::new(is_valid.unbind()));
+        let spec = CustomSpec {
+            name: name.into(),
+            space: space.into(),
+            bounds,
+            rotation_weight,
+            start,
+            goal,
+            params,
+        };
+        let built = custom_problem(spec, &callback);
+        if let Some(error) = callback.take_failure() {
+            return Err(error);
+        }
+        Ok(Problem {
+            inner: built.map_err(to_py_err)?,
+            scene: None,
+            callback: Some(callback),
+        })
+    }
+
+    /// Estimate the modes; returns a ModeSet.
+    ///
+    /// `seed` and `time_limit` (seconds) override the problem's [planner] values (seed 1
+    /// and no limit unless the file says otherwise), like `pathmodes run --seed
+    /// --time-limit`; so does `max_cost_ratio`. The GIL is released while planning.
+    /// Ctrl-C (KeyboardInterrupt) stops the run, which then returns what it found with
+    /// termination "interrupted".
+    #[pyo3(signature = (seed = None, time_limit = None, max_cost_ratio = None))]
+    fn run(
+        &self,
+        py: Python<'_>,
+        seed: Option<u64>,
+        time_limit: Option<f64>,
+        max_cost_ratio: Option<f64>,
+    ) -> PyResult<ModeSet> {
+        let mut params = self.inner.params().clone();
+        if let Some(seed) = seed {
+            params.seed = seed;
+        }
+        if let Some(t) = time_limit {
+            params.time_limit = Some(t);
+        }
+        if let Some(r) = max_cost_ratio {
+            params.max_cost_ratio = Some(r);
+        }
+        params.validate().map_err(to_py_err)?;
+        let mut set = run_detached(py, &self.inner, params, self.callback.as_deref())?;
+        set.scene = self.scene.clone();
+        Ok(ModeSet { inner: set })
+    }
+
+    /// Whether the state with these coordinates is free (by the problem's checker).
+    fn is_valid(&self, state: Vec<f64>) -> PyResult<bool> {
+        let free = with_problem!(&self.inner, p => {
+            let s = p.space.state_from_coordinates(&state).map_err(to_py_err)?;
+            p.is_valid(&s)
+        });
+        match self.callback.as_deref().and_then(Callback::take_failure) {
+            Some(error) => Err(error),
+            None => Ok(free),
+        }
+    }
+
+    /// The problem's name.
+    #[getter]
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+
+    /// The space kind ("plane", "sphere", "torus", "mobius", "klein", "se2", "se3").
+    #[getter]
+    fn space(&self) -> &'static str {
+        self.inner.kind()
+    }
+
+    /// The start state's coordinates (float64 array).
+    #[getter]
+    fn start<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        with_problem!(&self.inner, p => p.space.coordinates(&p.start)).into_pyarray(py)
+    }
+
+    /// The goal state's coordinates (float64 array).
+    #[getter]
+    fn goal<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        with_problem!(&self.inner, p => p.space.coordinates(&p.goal)).into_pyarray(py)
+    }
+
+    /// The planner parameters (the [planner] table with its defaults filled in).
+    #[getter]
+    fn planner<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let text = serde_json::to_string(self.inner.params())
+            .map_err(|e| value_error(format!("planner: {e}")))?;
+        py.import("json")?.call_method1("loads", (text,))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Problem(name={:?}, space={:?})",
+            self.inner.name(),
+            self.inner.kind()
+        )
+    }
+}
+
+/// A [planner] table given as a Python dict, read as a problem file's would be.
+fn planner_params(py: Python<'_>, planner: Option<Bound<'_, PyDict>>) -> PyResult<PlannerParams> {
+    let Some(planner) = planner else {
+        return Ok(PlannerParams::default());
+    };
+    let text: String = py
+        .import("json")?
+        .call_method1("dumps", (planner,))?
+        .extract()?;
+    serde_json::from_str(&text).map_err(|e| value_error(format!("planner: {e}")))
+}
