@@ -168,10 +168,14 @@ impl Mode {
     }
 
     fn __repr__(&self) -> String {
+        let converged = if self.record.converged {
+            "True"
+        } else {
+            "False"
+        };
         format!(
-            "Mode(cost={}, converged={}, states={}, label={:?})",
+            "Mode(cost={}, converged={converged}, states={}, label={:?})",
             self.record.cost,
-            if self.record.converged { "True" } else { "False" },
             self.record.states.len(),
             self.record.class
         )

@@ -39,7 +39,15 @@ pub(crate) fn run_detached(
             .stack_size(STACK_BYTES)
             .spawn_scoped(scope, || {
                 let _finished = done.guard();
-                estimate(problem, params, Arc::clone(&interrupt))
+                let run = || estimate(problem, params, Arc::clone(&interrupt));
+                if callback.is_some() {
+                    // Attached once for the whole run, the thread keeps its Python thread
+                    // state, and each validity call only takes the GIL (~1 µs) instead of
+                    // creating and destroying a thread state (~25 µs measured).
+                    Python::attach(|py| py.detach(run))
+                } else {
+                    run()
+                }
             })?;
         while !py.detach(|| done.wait(SIGNAL_PERIOD)) {
             if let Err(error) = py.check_signals() {
