@@ -16,7 +16,8 @@ def load_problem(path: str | PathLike[str]) -> Problem:
 
     Raises ValueError (with the message `pathmodes run` prints) for a file that does not
     parse or a problem that makes no sense, OSError (FileNotFoundError, PermissionError)
-    when the file cannot be read.
+    when the file cannot be read. The loader's warnings (what `pathmodes run` prints as
+    "warning: ...") are issued as UserWarning.
     """
 
 class Problem:
@@ -94,6 +95,9 @@ class ModeSet:
     def iterations(self) -> int: ...
     @property
     def time_s(self) -> float: ...
+    @property
+    def first_path_s(self) -> float | None:
+        """Seconds from the start of the run to the first start-to-goal path."""
     @property
     def seed(self) -> int: ...
     @property

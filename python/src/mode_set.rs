@@ -66,6 +66,12 @@ impl ModeSet {
         self.inner.time_s
     }
 
+    /// Seconds from the start of the run to the first start→goal path, if one was found.
+    #[getter]
+    fn first_path_s(&self) -> Option<f64> {
+        self.inner.first_path_s
+    }
+
     /// The seed the run used.
     #[getter]
     fn seed(&self) -> u64 {

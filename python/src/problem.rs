@@ -10,7 +10,7 @@ use pathmodes::io::{AnyProblem, Scene};
 use pathmodes::problem::PlannerParams;
 use pathmodes::space::StateSpace;
 use pathmodes::with_problem;
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
@@ -33,9 +33,14 @@ pub struct Problem {
 ///
 /// Raises ValueError for a file that does not parse or a problem that makes no sense
 /// (the message is the one `pathmodes run` prints), OSError when the file cannot be read.
+/// What `pathmodes run` prints as `warning: ...` becomes a UserWarning.
 #[pyfunction]
-pub fn load_problem(path: PathBuf) -> PyResult<Problem> {
+pub fn load_problem(py: Python<'_>, path: PathBuf) -> PyResult<Problem> {
     let loaded = pathmodes::io::load_problem(&path).map_err(to_py_err)?;
+    for warning in &loaded.warnings {
+        let message = std::ffi::CString::new(warning.replace('\0', " "))?;
+        PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)?;
+    }
     Ok(Problem {
         inner: loaded.problem,
         scene: Some(loaded.scene),

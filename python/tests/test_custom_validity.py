@@ -112,10 +112,16 @@ def test_rigid_body_spaces_take_a_python_checker():
 
     problem = pathmodes.Problem.custom(
         space="se2", bounds=BOUNDS, is_valid=free, start=[1.0, 5.0, 0.0],
-        goal=[9.0, 5.0, 0.0], planner={"max_failures": 300},
+        goal=[9.0, 5.0, 0.0],
+        planner={"max_failures": 100, "delta_fraction": 0.25, "resolution": 0.05},
     )
     result = problem.run(seed=1)
     assert result.termination == "converged"
     assert result.space == "se2"
-    assert len(result) >= 2  # above and below the square
-    assert result.modes[0].states.shape[1] == 3
+    assert len(result) == 2
+    sides = set()
+    for mode in result.modes:
+        assert mode.states.shape[1] == 3
+        middle = mode.states[abs(mode.states[:, 0] - 5.0).argmin()]
+        sides.add("above" if middle[1] >= 6.0 else "below" if middle[1] <= 4.0 else "through")
+    assert sides == {"above", "below"}

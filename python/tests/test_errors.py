@@ -96,3 +96,30 @@ def test_bad_custom_problem_raises_value_error(overrides, message):
 def test_checker_must_be_callable():
     with pytest.raises(TypeError, match="is_valid must be callable"):
         custom(is_valid=3)
+
+
+SE3_UNNORMALIZED = """name = "turned"
+[space]
+kind = "se3"
+bounds = [[0.0, 4.0], [0.0, 4.0], [0.0, 4.0]]
+[[robot.shapes]]
+type = "box"
+size = [0.2, 0.2, 0.2]
+[query]
+start = [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 2.0]
+goal = [3.0, 3.0, 3.0, 0.0, 0.0, 0.0, 1.0]
+[planner]
+max_failures = 20
+"""
+
+
+def test_loader_warnings_are_user_warnings_with_the_cli_text(cli, tmp_path):
+    path = tmp_path / "turned.toml"
+    path.write_text(SE3_UNNORMALIZED)
+    done = cli("run", path, "--quiet", "--time-limit=0.2")
+    printed = [line.removeprefix("warning: ") for line in done.stderr.splitlines()
+               if line.startswith("warning: ")]
+    assert printed and "normalized" in printed[0]
+    with pytest.warns(UserWarning) as caught:
+        pathmodes.load_problem(path)
+    assert [str(w.message) for w in caught] == printed

@@ -12,11 +12,15 @@ PAPER_SURFACES = ["sphere", "torus", "mobius", "klein"]
 SEED = 1
 
 
+# Wall-clock times, which differ from run to run.
+TIMES = {"time_s", "first_path_s"}
+
+
 def assert_same_result(py_json, cli_json):
-    """Everything but the wall-clock time is equal."""
+    """Everything but the wall-clock times is equal."""
     assert py_json["termination"] == "converged", "a run that hit a limit is not comparable"
     for key in cli_json:
-        if key != "time_s":
+        if key not in TIMES:
             assert py_json[key] == cli_json[key], key
     assert set(py_json) == set(cli_json)
 

@@ -1,7 +1,8 @@
 //! [`Estimator`]: the multi-mode estimation loop (roadmap ⇄ mode database ⇄ optimizer).
 
-use super::{Estimate, ModeDatabase, Termination};
+use super::{Estimate, ModeDatabase, Progress, Termination};
 use crate::optimize::{PathOptimizer, Simplifier};
+use crate::planners::{RrtConnect, SeedPlanner};
 use crate::problem::Problem;
 use crate::roadmap::SparseRoadmap;
 use crate::space::{PlannerRng, StateSpace};
@@ -32,6 +33,7 @@ pub struct Estimator<'a, S: StateSpace> {
     problem: &'a Problem<S>,
     optimizer: Box<dyn PathOptimizer<S> + 'a>,
     interrupt: Option<Arc<AtomicBool>>,
+    progress: Option<Box<dyn Fn(&Progress) + 'a>>,
 }
 
 impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
@@ -41,6 +43,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             problem,
             optimizer: Box::new(Simplifier::default()),
             interrupt: None,
+            progress: None,
         }
     }
 
@@ -56,6 +59,13 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         self
     }
 
+    /// Call `observer` once per iteration with a snapshot of the run (for progress bars;
+    /// it should return quickly, e.g. by rate-limiting what it draws).
+    pub fn with_progress(mut self, observer: impl Fn(&Progress) + 'a) -> Self {
+        self.progress = Some(Box::new(observer));
+        self
+    }
+
     /// Run until converged, the time limit, the iteration cap or an interrupt.
     pub fn run(&self) -> Estimate<S> {
         let problem = self.problem;
@@ -67,6 +77,25 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         let mut pick_rng = PlannerRng::seed_from_u64(params.seed ^ 0x005e_ed0f_da7a_ba5e);
         let mut iterations = 0u64;
         let mut swept = false;
+        let mut first_path_s = None;
+        if params.seed_planner == SeedPlanner::RrtConnect {
+            // Its own random stream, so that the roadmap grows as without a seed.
+            let mut rng = PlannerRng::seed_from_u64(params.seed ^ 0x0bad_5eed_c0ec_7eed);
+            let rrt = RrtConnect {
+                time_limit: params.time_limit,
+                ..RrtConnect::default()
+            };
+            if let Some(path) = rrt.plan(problem, &mut rng) {
+                first_path_s = Some(started.elapsed().as_secs_f64());
+                database.propose(problem, &*self.optimizer, path);
+            }
+        }
+        // Roadmap paths are valid by construction: the first one is a first path.
+        let mut note_first_path = |proposals: &[Vec<S::State>]| {
+            if first_path_s.is_none() && !proposals.is_empty() {
+                first_path_s = Some(started.elapsed().as_secs_f64());
+            }
+        };
         let termination = loop {
             if let Some(t) = self.stop_condition(started, iterations) {
                 break t;
@@ -75,8 +104,19 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             if roadmap_done && !swept {
                 swept = true;
                 if params.final_sweep {
-                    for path in roadmap.sweep(problem) {
-                        database.propose(problem, &*self.optimizer, path);
+                    // One proposal costs an optimizer iteration; on a big roadmap the whole
+                    // sweep takes long, so the stop conditions are polled between proposals.
+                    let proposals = roadmap.sweep(problem);
+                    note_first_path(&proposals);
+                    let stopped = proposals.into_iter().find_map(|path| {
+                        let stop = self.stop_condition(started, iterations);
+                        if stop.is_none() {
+                            database.propose(problem, &*self.optimizer, path);
+                        }
+                        stop
+                    });
+                    if let Some(t) = stopped {
+                        break t;
                     }
                 }
             }
@@ -85,12 +125,16 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             }
             if !roadmap_done {
                 let outcome = roadmap.step(problem, &mut sample_rng);
+                note_first_path(&outcome.proposals);
                 for path in outcome.proposals {
                     database.propose(problem, &*self.optimizer, path);
                 }
             }
             database.step(problem, &*self.optimizer, &mut pick_rng);
             iterations += 1;
+            if let Some(observe) = &self.progress {
+                observe(&snapshot(&roadmap, &database, iterations, started));
+            }
         };
         let mut modes = database.into_modes();
         if let (Some(ratio), Some(best)) = (params.max_cost_ratio, modes.first()) {
@@ -103,6 +147,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             time_s: started.elapsed().as_secs_f64(),
             roadmap: roadmap.stats(),
             iterations,
+            first_path_s,
         }
     }
 
@@ -126,5 +171,24 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             return Some(Termination::TimeLimit);
         }
         None
+    }
+}
+
+fn snapshot<S: StateSpace>(
+    roadmap: &SparseRoadmap<S>,
+    database: &ModeDatabase<S>,
+    iterations: u64,
+    started: Instant,
+) -> Progress {
+    let stats = roadmap.stats();
+    Progress {
+        iterations,
+        elapsed_s: started.elapsed().as_secs_f64(),
+        vertices: stats.vertices,
+        edges: stats.edges,
+        failures: roadmap.failures(),
+        max_failures: roadmap.max_failures(),
+        modes: database.modes().len(),
+        converged_modes: database.modes().iter().filter(|m| m.converged).count(),
     }
 }
