@@ -36,6 +36,7 @@ pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
     let mut set = estimate(&loaded.problem, &interrupt, &bars);
     bars.finish();
     set.scene = Some(loaded.scene.clone());
+    pathmodes::homotopy::label_modes(&mut set);
     print_mode_table(&set);
     if let Some(out) = &args.json {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
