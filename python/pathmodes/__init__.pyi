@@ -106,6 +106,9 @@ class ModeSet:
     def space(self) -> str: ...
     @property
     def joint_names(self) -> list[str] | None: ...
+    @property
+    def classes(self) -> dict[str, Any] | None:
+        """Summary of the labels: {"distinct", "shared", "unlabelled"}, or None."""
     def to_json(self, path: str | PathLike[str]) -> None:
         """Write the result in the format of `pathmodes run --json` (atomically)."""
     def __len__(self) -> int: ...
@@ -127,4 +130,5 @@ class Mode:
         """Shape (n, 3): the states' 3-D points (z = 0 on the plane)."""
     @property
     def label(self) -> str | None:
-        """The mode's homotopy class label where it can be computed exactly."""
+        """The mode's homotopy class label where it can be computed exactly (the "class"
+        of the JSON), else None."""

@@ -108,6 +108,21 @@ impl ModeSet {
         write_atomic(&path, text.as_bytes()).map_err(to_py_err)
     }
 
+    /// A summary of the modes' class labels, as in the JSON: {"distinct": number of
+    /// distinct labels, "shared": pairs [i, j] of modes with the same label,
+    /// "unlabelled": modes without one}; None when no mode could be labelled.
+    #[getter]
+    fn classes<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let Some(classes) = &self.inner.classes else {
+            return Ok(None);
+        };
+        let text = serde_json::to_string(classes)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        py.import("json")?
+            .call_method1("loads", (text,))
+            .map(Some)
+    }
+
     /// The number of modes.
     fn __len__(&self) -> usize {
         self.inner.modes.len()

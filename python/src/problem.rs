@@ -129,6 +129,8 @@ impl Problem {
         params.validate().map_err(to_py_err)?;
         let mut set = run_detached(py, &self.inner, params, self.callback.as_deref())?;
         set.scene = self.scene.clone();
+        // As `pathmodes run` does: labels where the scene allows exact ones.
+        pathmodes::homotopy::label_modes(&mut set);
         Ok(ModeSet { inner: set })
     }
 

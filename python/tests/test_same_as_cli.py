@@ -38,6 +38,8 @@ def test_paper_surface_gives_the_cli_modes(surface, cli_json, tmp_path):
     assert result.termination == expected["termination"]
     assert result.roadmap_vertices == expected["roadmap"]["vertices"]
     assert result.iterations == expected["iterations"]
+    assert result.classes == expected["classes"]
+    assert result.classes["distinct"] == len(result)  # every mode labelled, all different
     for mode, want in zip(result.modes, expected["modes"], strict=True):
         assert mode.cost == want["cost"]
         assert mode.converged == want["converged"]
