@@ -41,7 +41,9 @@ class Problem:
         (plane: (x, y); se2: (x, y, theta); se3: (x, y, z, qx, qy, qz, qw)) and returns
         whether it is free (its truth value is used). Motions are checked by calling it
         at states every `resolution` along a segment. Each call takes the GIL for the
-        call only; an exception it raises stops the run and is raised by `run`.
+        call only and costs about 0.7 us more than the function itself (measured: 1.8 us
+        per call for a two-disc check in plain Python); an exception it raises stops the
+        run and is raised by `run`.
 
         `bounds` has one [min, max] per position axis (2 for plane and se2, 3 for se3);
         `rotation_weight` (se2/se3, default 1.0) is the distance of one radian of turning;

@@ -118,9 +118,7 @@ impl ModeSet {
         };
         let text = serde_json::to_string(classes)
             .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
-        py.import("json")?
-            .call_method1("loads", (text,))
-            .map(Some)
+        py.import("json")?.call_method1("loads", (text,)).map(Some)
     }
 
     /// The number of modes.

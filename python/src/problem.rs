@@ -55,8 +55,10 @@ impl Problem {
     /// `is_valid(state)` gets a state as a tuple of floats in the space's coordinates
     /// (plane: (x, y); se2: (x, y, θ); se3: (x, y, z, qx, qy, qz, qw)) and returns whether
     /// it is free. Motions are checked by calling it at states every `resolution` along
-    /// each segment. Each call takes the GIL for the call only (see the README for its
-    /// cost); an exception it raises stops the run and is raised by `run`.
+    /// each segment. Each call takes the GIL for the call only and costs about 0.7 µs
+    /// more than the function itself (measured: 1.8 µs per call for a two-disc check in
+    /// plain Python, `python/benches/validity_cost.py`); an exception it raises stops the
+    /// run and is raised by `run`.
     ///
     /// `space` is "plane", "se2" or "se3", `bounds` one [min, max] per position axis;
     /// `rotation_weight` (se2/se3, default 1.0) is the distance of one radian of turning;
