@@ -105,3 +105,19 @@ def test_results_are_numpy_arrays_and_json(tmp_path):
     written = json.loads(out.read_text())
     assert [m["cost"] for m in written["modes"]] == costs
     assert written["scene"]["circles"][0]["radius"] == 1.2
+
+
+def test_runs_in_threads_give_the_sequential_results():
+    problems = [pathmodes.load_problem(WORLDS / f"{w}.toml") for w in ("mobius", "plane-two-discs")]
+    sequential = [[m.cost for m in p.run(seed=3).modes] for p in problems]
+    concurrent = [None, None]
+
+    def run(i):
+        concurrent[i] = [m.cost for m in problems[i].run(seed=3).modes]
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert concurrent == sequential
