@@ -112,12 +112,23 @@ pub enum Error {
         what: String,
     },
     /// `pathmodes verify` found a run that misses a required mode or reports a false one.
-    #[error("verification failed: {missed} required taut paths missed, {false_modes} modes not taut")]
+    #[error(
+        "verification failed: {missed} required taut paths missed, {false_modes} modes not taut"
+    )]
     Verification {
         /// Required taut paths no mode is.
         missed: usize,
         /// Modes that are no taut path.
         false_modes: usize,
+    },
+    /// An MCAP file cannot be written or read back (not MCAP, a missing channel, a message
+    /// that is not the JSON its schema says).
+    #[error("{path}: MCAP: {message}")]
+    Mcap {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
     },
 }
 

@@ -41,3 +41,39 @@ fn same_seed_same_modes_at_one_and_two_threads() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The modes of a run inside a rayon pool of `threads` threads (in-process).
+fn modes_in_pool(file: &str, threads: usize) -> Vec<(u64, Vec<Vec<f64>>)> {
+    use pathmodes::io::load_problem;
+    use pathmodes::prelude::*;
+    use pathmodes::{Estimator, with_problem};
+    let mut problem = load_problem(&common::root().join(file)).unwrap().problem;
+    problem.params_mut().seed = 5;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        with_problem!(&problem, p => {
+            let e = Estimator::new(p).run();
+            assert_eq!(e.termination, pathmodes::Termination::Converged, "{file}");
+            e.modes
+                .iter()
+                .map(|m| (m.cost.to_bits(), m.path.iter().map(|s| p.space.coordinates(s)).collect()))
+                .collect()
+        })
+    })
+}
+
+#[test]
+fn same_modes_bit_for_bit_in_pools_of_one_and_two_threads() {
+    for file in [
+        "worlds/sphere.toml",
+        "worlds/klein.toml",
+        "worlds/se2-narrow-window.toml",
+    ] {
+        let one = modes_in_pool(file, 1);
+        assert!(!one.is_empty(), "{file}: no modes");
+        assert_eq!(one, modes_in_pool(file, 2), "{file}: 1 vs 2 threads");
+    }
+}

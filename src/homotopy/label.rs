@@ -1,11 +1,11 @@
 //! [`label`]: a path's homotopy class label, computed from the [`Scene`] alone (so that a
 //! result file can be labelled again without its problem file).
 
+use super::Word;
 use super::cover::Cover;
 use super::h_signature::{h_signature, plane_word, polygon_interior_point};
 use super::sphere::SphereCuts;
 use super::surface_word::{CutSystem, deck_label};
-use super::Word;
 use crate::io::Scene;
 use crate::space::{Klein, Mobius, Torus};
 
@@ -112,7 +112,11 @@ fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f6
     let mut points = Vec::new();
     match kind {
         "torus" => {
-            let t = Torus::new(spec.major_radius.unwrap_or(1.0), spec.minor_radius.unwrap_or(0.6)).ok()?;
+            let t = Torus::new(
+                spec.major_radius.unwrap_or(1.0),
+                spec.minor_radius.unwrap_or(0.6),
+            )
+            .ok()?;
             for b in &scene.balls {
                 let s = t.project(b.center);
                 if blocked(t.embed(&s), b.center, b.radius) {
