@@ -10,6 +10,22 @@ The planner is the Rust library `pathmodes`; a seed gives the same modes as
 `pathmodes run FILE --seed N`.
 """
 
-from ._pathmodes import Mode, ModeSet, Problem, __version__, load_problem
+from ._pathmodes import (
+    Compression,
+    Mode,
+    ModeSet,
+    Problem,
+    __version__,
+    compress,
+    load_problem,
+)
 
-__all__ = ["Mode", "ModeSet", "Problem", "__version__", "load_problem"]
+__all__ = [
+    "Compression",
+    "Mode",
+    "ModeSet",
+    "Problem",
+    "__version__",
+    "compress",
+    "load_problem",
+]

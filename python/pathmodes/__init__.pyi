@@ -113,6 +113,47 @@ class ModeSet:
         """Summary of the labels: {"distinct", "shared", "unlabelled"}, or None."""
     def to_json(self, path: str | PathLike[str]) -> None:
         """Write the result in the format of `pathmodes run --json` (atomically)."""
+    def to_mcap(self, path: str | PathLike[str]) -> None:
+        """Write the result as MCAP, as `pathmodes run --mcap` does (the problem, one
+        message per mode, a Foxglove scene, joint trajectories for arms)."""
+    def __len__(self) -> int: ...
+
+def compress(
+    paths: Sequence[npt.ArrayLike], problem: Problem
+) -> Compression:
+    """Compress recorded paths (arrays of shape (n, dimension), states in the space's
+    coordinates) into the modes of `problem`, as `pathmodes compress` does. Invalid
+    paths are skipped and listed in `Compression.invalid`. The GIL is released."""
+
+class Compression:
+    """The result of `compress`."""
+
+    @property
+    def modes(self) -> list[Mode]: ...
+    @property
+    def membership(self) -> list[int | None]:
+        """For each input path, the index of its mode; None when it was skipped."""
+    @property
+    def members(self) -> list[int]:
+        """The number of input paths in each mode."""
+    @property
+    def compression_ratio(self) -> float: ...
+    @property
+    def invalid(self) -> list[dict[str, Any]]:
+        """The skipped paths: {"index", "source", "reason"}."""
+    @property
+    def paths(self) -> int: ...
+    @property
+    def valid(self) -> int: ...
+    @property
+    def time_s(self) -> float: ...
+    @property
+    def mode_set(self) -> ModeSet:
+        """The modes as a ModeSet (no roadmap)."""
+    def to_json(self, path: str | PathLike[str]) -> None:
+        """Write the format of `pathmodes compress --json`."""
+    def to_mcap(self, path: str | PathLike[str]) -> None:
+        """Write what `pathmodes compress --mcap` writes."""
     def __len__(self) -> int: ...
 
 class Mode:

@@ -6,6 +6,7 @@
 //! command line.
 
 mod callback;
+mod compress;
 mod custom;
 mod errors;
 mod mode_set;
@@ -20,6 +21,8 @@ use pyo3::prelude::*;
 mod _pathmodes {
     use pyo3::prelude::*;
 
+    #[pymodule_export]
+    use super::compress::{Compression, compress};
     #[pymodule_export]
     use super::mode_set::{Mode, ModeSet};
     #[pymodule_export]

@@ -121,6 +121,12 @@ impl ModeSet {
         py.import("json")?.call_method1("loads", (text,)).map(Some)
     }
 
+    /// Write the result as MCAP (what `pathmodes run --mcap` writes: the problem, one
+    /// message per mode, a Foxglove scene, and joint trajectories for arms).
+    fn to_mcap(&self, path: PathBuf) -> PyResult<()> {
+        pathmodes::io::mcap::write_mcap(&self.inner, &path).map_err(to_py_err)
+    }
+
     /// The number of modes.
     fn __len__(&self) -> usize {
         self.inner.modes.len()
@@ -198,6 +204,12 @@ impl Mode {
             self.record.states.len(),
             self.record.class
         )
+    }
+}
+
+impl From<ModeRecord> for Mode {
+    fn from(record: ModeRecord) -> Self {
+        Self { record }
     }
 }
 

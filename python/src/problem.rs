@@ -48,6 +48,23 @@ pub fn load_problem(py: Python<'_>, path: PathBuf) -> PyResult<Problem> {
     })
 }
 
+impl Problem {
+    /// The typed problem.
+    pub(crate) fn any(&self) -> &AnyProblem {
+        &self.inner
+    }
+
+    /// The Python validity checker of a custom problem.
+    pub(crate) fn callback(&self) -> Option<&Callback> {
+        self.callback.as_deref()
+    }
+
+    /// What the problem looks like, when it came from a file.
+    pub(crate) fn scene(&self) -> Option<&Scene> {
+        self.scene.as_ref()
+    }
+}
+
 #[pymethods]
 impl Problem {
     /// A problem whose validity checker is the Python callable `is_valid`.
