@@ -41,18 +41,15 @@ pub fn compress(
         .collect();
     let options = CompressOptions::default();
     let any = problem.any();
-    let result = py.detach(|| {
-        with_problem!(any, p => compress_paths(p, &Simplifier::default(), &recorded, &options))
-    });
+    let result = py.detach(
+        || with_problem!(any, p => compress_paths(p, &Simplifier::default(), &recorded, &options)),
+    );
     if let Some(error) = problem.callback().and_then(|c| c.take_failure()) {
         return Err(error);
     }
     let mut set = result.to_mode_set();
     set.scene = problem.scene().cloned();
-    Ok(Compression {
-        inner: result,
-        set,
-    })
+    Ok(Compression { inner: result, set })
 }
 
 /// The result of `compress`: the modes, which mode each input path went to, and the paths

@@ -38,16 +38,16 @@ def test_to_mcap_of_an_unwritable_path_raises_os_error(tmp_path):
 
 
 def recorded_paths():
-    """Perturbed copies of the three modes of plane-two-discs, and one path straight
-    through the lower disc."""
-    modes = pathmodes.load_problem(WORLDS / "plane-two-discs.toml").run(seed=1).modes
+    """Four paths round each of the three modes of plane-two-discs (above both discs,
+    through the gap, below both), and one straight through the lower disc. Coordinates
+    have three decimals, which read back exactly from the JSON-lines file the command
+    line gets."""
     rng = np.random.default_rng(7)
     paths = []
-    for copy in range(4):
-        for mode in modes:
-            states = mode.states[::5].copy()
-            states[1:-1] += rng.normal(scale=0.03, size=states[1:-1].shape)
-            paths.append(states)
+    for _copy in range(4):
+        for y, spread in [(9.0, 0.3), (5.0, 0.05), (1.0, 0.3)]:
+            middle = [5.0 + rng.uniform(-0.3, 0.3), y + rng.uniform(-spread, spread)]
+            paths.append(np.round(np.array([[0.5, 5.0], middle, [9.5, 5.0]]), 3))
     paths.append(np.array([[0.5, 5.0], [5.0, 3.5], [9.5, 5.0]]))
     return paths
 
@@ -84,7 +84,7 @@ def test_compress_gives_the_cli_compression(cli, tmp_path):
 
 def test_compress_takes_lists_and_reports_bad_widths():
     problem = pathmodes.load_problem(WORLDS / "plane-two-discs.toml")
-    above = [[0.5, 5.0], [5.0, 8.0], [9.5, 5.0]]
+    above = [[0.5, 5.0], [5.0, 9.0], [9.5, 5.0]]
     wide = [[0.5, 5.0, 0.0], [9.5, 5.0, 0.0]]
     result = pathmodes.compress([above, wide], problem)
     assert result.membership == [0, None]
