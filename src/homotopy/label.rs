@@ -4,6 +4,8 @@
 use super::Word;
 use super::cover::Cover;
 use super::h_signature::{h_signature, plane_word, polygon_interior_point};
+use super::holes::surface_holes;
+use super::se2::se2_points;
 use super::sphere::SphereCuts;
 use super::surface_word::{CutSystem, deck_label};
 use crate::io::Scene;
@@ -16,6 +18,7 @@ use crate::space::{Klein, Mobius, Torus};
 /// | space | label |
 /// |---|---|
 /// | plane | `h(…)`: the H-signature, one integer per obstacle (circles, then polygons) |
+/// | se2 | `h(…)` of the positions, one integer per obstacle that contains its centre |
 /// | sphere | reduced word in `c2, …, ck` (cuts from hole 1 to hole i); `1` with < 2 holes |
 /// | torus, Klein bottle | reduced word in `a`, `b`, `c2, …` (cuts through the holes) |
 /// | Möbius strip | reduced word in `a`, `b` (cut above / below hole 1), `c2, …` |
@@ -30,37 +33,81 @@ use crate::space::{Klein, Mobius, Torus};
 /// assert_eq!(label(&loaded.scene, &below).as_deref(), Some("h(0)"));
 /// ```
 pub fn label(scene: &Scene, states: &[Vec<f64>]) -> Option<String> {
-    let kind = scene.space.as_ref()?.kind.as_str();
-    let two: Vec<[f64; 2]> = states
-        .iter()
-        .map(|s| (s.len() == 2 && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]]))
-        .collect::<Option<_>>()?;
-    if two.len() < 2 {
-        return None;
-    }
-    match kind {
-        "plane" => {
-            let points = plane_points(scene)?;
-            let h = h_signature(&points, &two);
-            let parts: Vec<String> = h.iter().map(i64::to_string).collect();
-            Some(format!("h({})", parts.join(",")))
-        }
-        "sphere" => {
-            let points = sphere_points(scene)?;
-            let cuts = SphereCuts::new(&points)?;
-            let path: Vec<[f64; 3]> = two.iter().map(|&[t, p]| unit(t, p)).collect();
-            Some(cuts.word(&path).format(&cuts.names()))
-        }
-        "torus" | "mobius" | "klein" => {
-            let (cover, points, half_width) = surface_points(scene, kind)?;
-            if points.is_empty() {
-                return deck_label(cover, &two);
+    Labeller::new(scene).label(states)
+}
+
+/// [`label`] for many paths of one scene: the holes and cuts are found once.
+pub struct Labeller {
+    how: How,
+}
+
+enum How {
+    Plane(Vec<[f64; 2]>),
+    Se2(Vec<[f64; 2]>),
+    Sphere(SphereCuts),
+    Surface(CutSystem),
+    Deck(Cover),
+    Nothing,
+}
+
+impl Labeller {
+    /// The labeller of `scene`.
+    pub fn new(scene: &Scene) -> Self {
+        let kind = scene.space.as_ref().map_or("", |s| s.kind.as_str());
+        let how = match kind {
+            "plane" => plane_points(scene).map(How::Plane),
+            "se2" => se2_points(scene).map(How::Se2),
+            "sphere" => sphere_points(scene)
+                .and_then(|p| SphereCuts::new(&p))
+                .map(How::Sphere),
+            "torus" | "mobius" | "klein" => {
+                surface_points(scene, kind).and_then(|(cover, points, half_width)| {
+                    if points.is_empty() {
+                        Some(How::Deck(cover))
+                    } else {
+                        CutSystem::new(cover, &points, half_width).map(How::Surface)
+                    }
+                })
             }
-            let cuts = CutSystem::new(cover, &points, half_width)?;
-            Some(cuts.word(&two).format(&cuts.names()))
+            _ => None,
+        };
+        Labeller {
+            how: how.unwrap_or(How::Nothing),
         }
-        _ => None,
     }
+
+    /// The label of the path `states` (state coordinates).
+    pub fn label(&self, states: &[Vec<f64>]) -> Option<String> {
+        let dimension = if matches!(self.how, How::Se2(_)) {
+            3
+        } else {
+            2
+        };
+        let two: Vec<[f64; 2]> = states
+            .iter()
+            .map(|s| {
+                (s.len() == dimension && s.iter().all(|c| c.is_finite())).then(|| [s[0], s[1]])
+            })
+            .collect::<Option<_>>()?;
+        if two.len() < 2 {
+            return None;
+        }
+        match &self.how {
+            How::Plane(points) | How::Se2(points) => Some(format_h(&h_signature(points, &two))),
+            How::Sphere(cuts) => {
+                let path: Vec<[f64; 3]> = two.iter().map(|&[t, p]| unit(t, p)).collect();
+                Some(cuts.word(&path).format(&cuts.names()))
+            }
+            How::Surface(cuts) => Some(cuts.word(&two).format(&cuts.names())),
+            How::Deck(cover) => deck_label(*cover, &two),
+            How::Nothing => None,
+        }
+    }
+}
+
+fn format_h(h: &[i64]) -> String {
+    let parts: Vec<String> = h.iter().map(i64::to_string).collect();
+    format!("h({})", parts.join(","))
 }
 
 /// The exact homotopy class of a plane path as a reduced word (the H-signature is its
@@ -99,17 +146,22 @@ fn sphere_points(scene: &Scene) -> Option<Vec<[f64; 3]>> {
     Some(points)
 }
 
-/// The cover of a torus, Möbius strip or Klein bottle, and one point inside each hole:
-/// the surface point closest to the ball's centre, where that point is blocked.
+/// The cover of a torus, Möbius strip or Klein bottle, and one point inside each hole
+/// ([`surface_holes`]); `None` when a hole is not a disc.
 fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f64)> {
     use crate::space::StateSpace;
     let spec = scene.space.as_ref()?;
     let reach = scene.robot.radius;
-    let blocked = |p: [f64; 3], c: [f64; 3], r: f64| {
-        let d2: f64 = (0..3).map(|i| (p[i] - c[i]).powi(2)).sum();
-        d2.sqrt() < r + reach
+    let balls = &scene.balls;
+    let clearance = |p: [f64; 3]| {
+        balls
+            .iter()
+            .map(|b| {
+                let d2: f64 = (0..3).map(|i| (p[i] - b.center[i]).powi(2)).sum();
+                d2.sqrt() - (b.radius + reach)
+            })
+            .fold(f64::INFINITY, f64::min)
     };
-    let mut points = Vec::new();
     match kind {
         "torus" => {
             let t = Torus::new(
@@ -117,32 +169,23 @@ fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f6
                 spec.minor_radius.unwrap_or(0.6),
             )
             .ok()?;
-            for b in &scene.balls {
-                let s = t.project(b.center);
-                if blocked(t.embed(&s), b.center, b.radius) {
-                    points.push(s);
-                }
-            }
+            let projections: Vec<[f64; 2]> = balls.iter().map(|b| t.project(b.center)).collect();
+            let points =
+                surface_holes(Cover::Torus, 0.0, |p| t.embed(&p), clearance, &projections)?;
             Some((Cover::Torus, points, 0.0))
         }
         "mobius" => {
             let m = Mobius::new(spec.radius.unwrap_or(1.0), spec.half_width.unwrap_or(0.5)).ok()?;
-            for b in &scene.balls {
-                let s = m.project(b.center);
-                if blocked(m.embed(&s), b.center, b.radius) {
-                    points.push(s);
-                }
-            }
-            Some((Cover::Mobius, points, m.half_width()))
+            let w = m.half_width();
+            let projections: Vec<[f64; 2]> = balls.iter().map(|b| m.project(b.center)).collect();
+            let points = surface_holes(Cover::Mobius, w, |p| m.embed(&p), clearance, &projections)?;
+            Some((Cover::Mobius, points, w))
         }
         _ => {
             let k = Klein::new();
-            for b in &scene.balls {
-                let s = k.project(b.center);
-                if blocked(k.embed(&s), b.center, b.radius) {
-                    points.push(s);
-                }
-            }
+            let projections: Vec<[f64; 2]> = balls.iter().map(|b| k.project(b.center)).collect();
+            let points =
+                surface_holes(Cover::Klein, 0.0, |p| k.embed(&p), clearance, &projections)?;
             Some((Cover::Klein, points, 0.0))
         }
     }

@@ -1,6 +1,7 @@
 //! Reading problem files and writing results.
 
 mod atomic;
+mod json;
 pub mod mcap;
 mod moveit_scene;
 mod path_database;
@@ -9,6 +10,7 @@ mod scene;
 
 pub(crate) use atomic::read_text;
 pub use atomic::{AtomicFile, write_atomic};
+pub use json::{load_json, parse_json};
 pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
 pub use path_database::{RecordedPath, read_path_database};
 pub use problem_file::{

@@ -11,6 +11,9 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
+/// What [`Estimator::with_progress`] calls once per iteration.
+type ProgressObserver<'a> = Box<dyn Fn(&Progress) + 'a>;
+
 /// Runs multi-mode estimation on a problem.
 ///
 /// ```
@@ -33,7 +36,7 @@ pub struct Estimator<'a, S: StateSpace> {
     problem: &'a Problem<S>,
     optimizer: Box<dyn PathOptimizer<S> + 'a>,
     interrupt: Option<Arc<AtomicBool>>,
-    progress: Option<Box<dyn Fn(&Progress) + 'a>>,
+    progress: Option<ProgressObserver<'a>>,
 }
 
 impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
@@ -104,13 +107,15 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             if roadmap_done && !swept {
                 swept = true;
                 if params.final_sweep {
-                    // One proposal costs an optimizer iteration; on a big roadmap the whole
-                    // sweep takes long, so the stop conditions are polled between proposals.
-                    let proposals = roadmap.sweep(problem);
-                    note_first_path(&proposals);
-                    let stopped = proposals.into_iter().find_map(|path| {
+                    // Each vertex costs two A* searches and an optimizer iteration; on a
+                    // big roadmap the whole sweep takes long, so the stop conditions are
+                    // polled between vertices.
+                    let stopped = (0..roadmap.stats().vertices).find_map(|v| {
                         let stop = self.stop_condition(started, iterations);
-                        if stop.is_none() {
+                        if stop.is_none()
+                            && let Some(path) = roadmap.sweep_through(problem, v)
+                        {
+                            note_first_path(std::slice::from_ref(&path));
                             database.propose(problem, &*self.optimizer, path);
                         }
                         stop
