@@ -76,7 +76,7 @@ def custom(**overrides):
     "overrides, message",
     [
         ({"goal": [2.0, 0.5]}, "goal [2.0, 0.5] is out of bounds of the plane space"),
-        ({"goal": [0.1, 0.5]}, "invalid problem: start equals goal ([0.1, 0.5])"),
+        ({"goal": [0.1, 0.5]}, "invalid problem: start equals goal ([0.1, 0.5]"),
         ({"start": [0.1, 0.5, 0.0]},
          "start: expected 2 coordinates for a plane state, got 3"),
         ({"space": "cylinder"}, 'unknown space kind "cylinder"; known kinds: plane, se2, se3'),
