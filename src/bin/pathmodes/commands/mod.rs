@@ -2,11 +2,11 @@
 
 mod bench_mbm;
 mod bench_paper;
+mod bench_roadmap;
 mod compress;
 mod export;
-mod render;
-mod bench_roadmap;
 mod inspect;
+mod render;
 mod report;
 mod run;
 mod threads;

@@ -7,10 +7,10 @@ use crate::progress::Bars;
 use anyhow::Context;
 use pathmodes::io::mcap::write_mcap;
 use pathmodes::io::{AnyProblem, load_problem, parse_problem, write_atomic};
+use pathmodes::io::{ArmRobot, LoadedProblem, RobotFiles};
 use pathmodes::{Estimator, ModeSet, Termination, with_problem};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
-use pathmodes::io::{ArmRobot, LoadedProblem, RobotFiles};
 
 /// The default demo problem: the paper's punctured sphere.
 const DEMO: &str = include_str!("../../../../worlds/sphere.toml");
