@@ -24,6 +24,19 @@ class Problem:
     """A planning problem: a space, a validity checker, start, goal and planner parameters."""
 
     @staticmethod
+    def from_moveit(
+        urdf: str | PathLike[str],
+        srdf: str | PathLike[str] | None,
+        scene: str | PathLike[str],
+        request: str | PathLike[str],
+        group: str | None = None,
+        model: Literal["convex", "exact", "spheres"] | None = None,
+    ) -> Problem:
+        """An arm problem from MoveIt files, as `pathmodes run --urdf --srdf --scene
+        --request [--group] [--model]`: joints outside the planning group are held at the
+        request's values; `model` is the robot's collision model (default "convex")."""
+
+    @staticmethod
     def custom(
         *,
         space: Literal["plane", "se2", "se3"] = "plane",

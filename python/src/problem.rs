@@ -120,6 +120,33 @@ impl Problem {
         })
     }
 
+    /// An arm problem from MoveIt files, as `pathmodes run --urdf U --srdf S --scene SCENE
+    /// --request REQUEST [--group G] [--model M]`: the robot's URDF (and SRDF), a planning
+    /// scene (obstacles) and a motion-plan request (start joint state, goal joint
+    /// constraints). Joints outside the planning group are held at the request's values.
+    /// `model` is the collision model: "convex" (default), "exact" or "spheres".
+    #[staticmethod]
+    #[pyo3(signature = (urdf, srdf, scene, request, group = None, model = None))]
+    fn from_moveit(
+        urdf: PathBuf,
+        srdf: Option<PathBuf>,
+        scene: PathBuf,
+        request: PathBuf,
+        group: Option<String>,
+        model: Option<String>,
+    ) -> PyResult<Problem> {
+        let files = pathmodes::io::RobotFiles::with_urdf(urdf, srdf);
+        let robot = pathmodes::io::ArmRobot::load(&files, model.as_deref()).map_err(to_py_err)?;
+        let loaded = robot
+            .moveit_problem(&scene, &request, group.as_deref())
+            .map_err(to_py_err)?;
+        Ok(Problem {
+            inner: loaded.problem,
+            scene: Some(loaded.scene),
+            callback: None,
+        })
+    }
+
     /// Estimate the modes; returns a ModeSet.
     ///
     /// `seed` and `time_limit` (seconds) override the problem's [planner] values (seed 1
@@ -148,6 +175,7 @@ impl Problem {
         params.validate().map_err(to_py_err)?;
         let mut set = run_detached(py, &self.inner, params, self.callback.as_deref())?;
         set.scene = self.scene.clone();
+        set.joint_names = self.inner.joint_names();
         // As `pathmodes run` does: labels where the scene allows exact ones.
         pathmodes::homotopy::label_modes(&mut set);
         Ok(ModeSet { inner: set })

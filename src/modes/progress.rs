@@ -1,21 +1,21 @@
 //! [`Progress`]: what a running estimation has done so far, for progress displays.
 
 /// A snapshot of a running estimation, handed to the observer set with
-/// [`Estimator::with_progress`](super::Estimator::with_progress) once per iteration.
+/// [`Estimator::with_progress`](super::Estimator::with_progress) once per round of iterations.
 ///
 /// ```
 /// use pathmodes::modes::{Estimator, Progress};
 /// use pathmodes::problem::{PlannerParams, Problem};
 /// use pathmodes::space::Plane;
 /// use pathmodes::validity::AlwaysValid;
-/// use std::cell::RefCell;
+/// use std::sync::Mutex;
 /// let plane = Plane::new([[0.0, 1.0], [0.0, 1.0]]).unwrap();
 /// let params = PlannerParams { max_failures: 50, ..Default::default() };
 /// let p = Problem::new("free", plane, AlwaysValid, [0.1, 0.1], [0.9, 0.9], params).unwrap();
-/// let last = RefCell::new(None::<Progress>);
-/// let e = Estimator::new(&p).with_progress(|s| *last.borrow_mut() = Some(*s)).run();
-/// let last = last.into_inner().unwrap();
-/// assert_eq!(last.iterations, e.iterations); // called after every iteration
+/// let last = Mutex::new(None::<Progress>);
+/// let e = Estimator::new(&p).with_progress(|s| *last.lock().unwrap() = Some(*s)).run();
+/// let last = last.into_inner().unwrap().unwrap();
+/// assert_eq!(last.iterations, e.iterations); // called after every round of iterations
 /// assert!(last.failures <= last.max_failures);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]

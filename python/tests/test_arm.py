@@ -1,0 +1,67 @@
+"""An arm problem from MoveIt files gives the modes of `pathmodes run --urdf ...`."""
+
+import json
+import os
+
+import pytest
+
+import pathmodes
+from conftest import ROOT
+from test_same_as_cli import assert_same_result
+
+SHARED = ROOT.parent / "shared" / "data"
+PANDA = SHARED / "robots" / "panda"
+PROBLEM = SHARED / "mbm" / "panda" / "table_pick"
+
+
+def panda_files():
+    if not PANDA.exists():
+        if os.environ.get("CI") == "true":
+            pytest.fail(f"{SHARED} is missing, and CI=true: the shared data must be there")
+        pytest.skip(f"{SHARED} is missing (set CI=true to make this fail)")
+    urdf = next(p for p in PANDA.glob("*.urdf") if not p.name.endswith("_spherized.urdf"))
+    srdf = next(PANDA.glob("*.srdf"))
+    return urdf, srdf
+
+
+def test_arm_world_gives_the_cli_modes(cli_json, tmp_path):
+    world = ROOT / "worlds" / "arm-planar3-pole.toml"
+    expected = cli_json(world, 2)
+    result = pathmodes.load_problem(world).run(seed=2)
+    out = tmp_path / "py.json"
+    result.to_json(out)
+    assert_same_result(json.loads(out.read_text()), expected)
+    assert result.joint_names == expected["joint_names"]
+    assert len(result.modes) == 2
+
+
+def test_from_moveit_reads_what_the_cli_reads(cli, tmp_path):
+    # A 7-joint MotionBenchMaker problem does not converge in a test's time, and a run cut
+    # by a time limit is not comparable; so compare the problem and a short run's shape.
+    urdf, srdf = panda_files()
+    scene, request = PROBLEM / "scene0001.yaml", PROBLEM / "request0001.yaml"
+    args = ["--urdf", urdf, "--srdf", srdf, "--scene", scene, "--request", request]
+    out = tmp_path / "cli.json"
+    done = cli("run", *args, "--seed", 3, "--time-limit", 1, "--json", out)
+    assert done.returncode == 0, done.stderr
+    expected = json.loads(out.read_text())
+
+    problem = pathmodes.Problem.from_moveit(urdf, srdf, scene, request)
+    assert problem.space == "arm"
+    assert list(problem.start) == expected["scene"]["start"]
+    assert list(problem.goal) == expected["scene"]["goal"]
+    result = problem.run(seed=3, time_limit=1)
+    assert result.joint_names == expected["joint_names"]
+    assert len(result.modes) >= 1
+    states = result.modes[0].states
+    assert states.shape[1] == len(expected["joint_names"])
+    assert list(states[0]) == expected["scene"]["start"]
+    assert list(states[-1]) == expected["scene"]["goal"]
+
+
+def test_from_moveit_bad_request_raises_value_error(tmp_path):
+    urdf, srdf = panda_files()
+    bad = tmp_path / "request.yaml"
+    bad.write_text("start_state: [unclosed\n")
+    with pytest.raises(ValueError, match="request.yaml"):
+        pathmodes.Problem.from_moveit(urdf, srdf, PROBLEM / "scene0001.yaml", bad)
