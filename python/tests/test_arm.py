@@ -11,7 +11,7 @@ from test_same_as_cli import assert_same_result
 
 SHARED = ROOT.parent / "shared" / "data"
 PANDA = SHARED / "robots" / "panda"
-PROBLEM = SHARED / "mbm" / "panda" / "table_pick"
+PROBLEM = SHARED / "mbm" / "panda" / "table_pick_panda"
 
 
 def panda_files():
