@@ -8,6 +8,7 @@ mod export;
 mod inspect;
 mod render;
 mod report;
+mod result_file;
 mod run;
 mod threads;
 mod verify;

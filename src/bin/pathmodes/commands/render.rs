@@ -7,14 +7,7 @@ use std::path::Path;
 
 /// `pathmodes render`.
 pub fn render(args: RenderArgs) -> anyhow::Result<()> {
-    let text = std::fs::read_to_string(&args.result).map_err(|source| pathmodes::Error::Io {
-        path: args.result.clone(),
-        source,
-    })?;
-    let set: ModeSet = serde_json::from_str(&text).map_err(|e| pathmodes::Error::Parse {
-        path: args.result.clone(),
-        message: format!("not a pathmodes result: {e}"),
-    })?;
+    let set = super::result_file::read_result(&args.result)?;
     write_pictures(&set, args.svg.as_deref(), args.png.as_deref())
 }
 
