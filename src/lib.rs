@@ -6,6 +6,7 @@ pub mod error;
 pub mod homotopy;
 pub mod io;
 pub mod modes;
+pub mod nearest;
 pub mod optimize;
 pub mod planners;
 pub mod problem;

@@ -11,8 +11,9 @@ use pathmodes::robot::{CollisionModel, Contact, forward_kinematics};
 use std::path::Path;
 use std::sync::Arc;
 
-const MODELS: [CollisionModel; 3] = [
+const MODELS: [CollisionModel; 4] = [
     CollisionModel::Meshes { exact: false },
+    CollisionModel::ConvexParts,
     CollisionModel::Meshes { exact: true },
     CollisionModel::Spheres,
 ];

@@ -4,6 +4,7 @@
 mod common;
 
 use common::arm::{mbm_problems, scene_world, shared_robot, start_state};
+use pathmodes::io::{ArmRobot, RobotFiles};
 use pathmodes::prelude::*;
 use pathmodes::robot::CollisionModel;
 use std::sync::Arc;
@@ -58,6 +59,28 @@ fn every_ur5_start_state_is_free_with_exact_meshes() {
     eprintln!("ur5: {n} start states free");
 }
 
+/// The default model confirms the contacts of the concave forearm's hull on its convex
+/// parts: every UR5 start state and every goal is free, as loaded for planning.
+#[test]
+fn every_ur5_start_and_goal_is_free_with_convex_parts() {
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::ConvexParts);
+    assert!(bad.is_empty(), "{} of {n}:\n{}", bad.len(), bad.join("\n"));
+    let Some(dir) = common::shared("robots/ur5") else {
+        return;
+    };
+    let files = RobotFiles::find_in(&dir).unwrap();
+    let robot = ArmRobot::load(&files, None).unwrap();
+    let problems = mbm_problems("ur5").unwrap();
+    let bad: Vec<String> = problems
+        .iter()
+        .filter_map(|(scenario, scene, request)| {
+            let loaded = robot.moveit_problem(scene, request, None);
+            loaded.err().map(|e| format!("{scenario} {}: {e}", request.display()))
+        })
+        .collect();
+    assert!(bad.is_empty(), "{} of {}:\n{}", bad.len(), problems.len(), bad.join("\n"));
+}
+
 #[test]
 fn every_panda_start_state_is_free_with_exact_meshes() {
     let (n, bad) = all_start_states_free("panda", CollisionModel::Meshes { exact: true });
@@ -69,11 +92,11 @@ fn every_panda_start_state_is_free_with_exact_meshes() {
     );
 }
 
-/// With convex hulls the UR5's folded `table_under_pick` start is (conservatively) in
-/// collision: the hull of the forearm touches the wrist.
+/// With plain convex hulls the UR5's folded `table_under_pick` start is (conservatively)
+/// in collision: the hull of the forearm touches the wrist.
 #[test]
 fn ur5_hulls_are_conservative_in_table_under_pick() {
-    let (n, bad) = all_start_states_free("ur5", CollisionModel::default());
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::Meshes { exact: false });
     if n == 0 {
         return;
     }

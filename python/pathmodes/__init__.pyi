@@ -30,11 +30,11 @@ class Problem:
         scene: str | PathLike[str],
         request: str | PathLike[str],
         group: str | None = None,
-        model: Literal["convex", "exact", "spheres"] | None = None,
+        model: Literal["convex-parts", "convex", "exact", "spheres"] | None = None,
     ) -> Problem:
         """An arm problem from MoveIt files, as `pathmodes run --urdf --srdf --scene
         --request [--group] [--model]`: joints outside the planning group are held at the
-        request's values; `model` is the robot's collision model (default "convex")."""
+        request's values; `model` is the robot's collision model (default "convex-parts")."""
 
     @staticmethod
     def custom(

@@ -11,7 +11,8 @@ use crate::validity::ArmValidity;
 use std::sync::Arc;
 
 /// The collision model names a problem may use.
-pub const MODEL_NAMES: &str = "convex (default; \"mesh\" is the same), exact, spheres";
+pub const MODEL_NAMES: &str =
+    "convex-parts (default), convex (\"mesh\" is the same), exact, spheres";
 
 /// A robot's collision geometry, built once and shared by every problem.
 pub(super) struct ArmModel {
@@ -28,10 +29,14 @@ impl ArmModel {
         files: &RobotFiles,
         name: Option<&str>,
     ) -> Result<Self> {
-        let (name, collider) = match name.unwrap_or("convex") {
+        let (name, collider) = match name.unwrap_or("convex-parts") {
             "convex" | "mesh" => (
                 "convex",
                 RobotCollider::new(robot, CollisionModel::Meshes { exact: false }, srdf)?,
+            ),
+            "convex-parts" => (
+                "convex-parts",
+                RobotCollider::new(robot, CollisionModel::ConvexParts, srdf)?,
             ),
             "exact" => (
                 "exact",
@@ -63,7 +68,7 @@ impl ArmModel {
         })
     }
 
-    /// `"convex"`, `"exact"` or `"spheres"`.
+    /// `"convex"`, `"convex-parts"`, `"exact"` or `"spheres"`.
     pub(super) fn name(&self) -> &'static str {
         self.name
     }

@@ -111,7 +111,7 @@ pub struct ArmRobot {
 }
 
 impl ArmRobot {
-    /// Load the robot of `files` with collision model `model` (`"convex"` when `None`;
+    /// Load the robot of `files` with collision model `model` (`"convex-parts"` when `None`;
     /// see [`RobotSpec::model`]).
     pub fn load(files: &RobotFiles, model: Option<&str>) -> Result<Self> {
         let robot = Arc::new(Robot::from_urdf_file(&files.urdf)?);
@@ -130,7 +130,7 @@ impl ArmRobot {
         &self.robot
     }
 
-    /// The collision model's name (`"convex"`, `"exact"`, `"spheres"`).
+    /// The collision model's name (`"convex-parts"`, `"convex"`, `"exact"`, `"spheres"`).
     pub fn model_name(&self) -> &'static str {
         self.model.name()
     }

@@ -1,8 +1,11 @@
 //! [`RrtConnect`]: bidirectional rapidly-exploring random trees (Kuffner & LaValle 2000),
 //! the usual way to a first path fast.
 
+use crate::nearest::Gnat;
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
+use rand::{RngExt, SeedableRng};
+use rayon::prelude::*;
 use std::time::Instant;
 
 /// RRT-Connect: one tree from the start, one from the goal; each sample extends one tree
@@ -34,10 +37,12 @@ pub struct RrtConnect {
     /// Longest tree edge, as a fraction of the space's maximum extent (OMPL's default
     /// range is 0.2 of the extent).
     pub range_fraction: f64,
-    /// Give up after this many samples.
+    /// Give up after this many samples (per search).
     pub max_samples: u64,
     /// Give up after this many seconds (none when absent).
     pub time_limit: Option<f64>,
+    /// Independent searches run side by side (see [`RrtConnect::plan`]).
+    pub searches: usize,
 }
 
 impl Default for RrtConnect {
@@ -46,13 +51,15 @@ impl Default for RrtConnect {
             range_fraction: 0.2,
             max_samples: 100_000,
             time_limit: None,
+            searches: 4,
         }
     }
 }
 
-/// A tree of states, each with the index of its parent (the root is its own parent).
+/// A tree of states, each with the index of its parent (the root is its own parent);
+/// the states are in a [`Gnat`] for the nearest-state queries.
 struct Tree<St> {
-    states: Vec<St>,
+    states: Gnat<St>,
     parents: Vec<usize>,
 }
 
@@ -68,18 +75,25 @@ enum Extend {
 
 impl<St: Clone> Tree<St> {
     fn new(root: St) -> Self {
+        let mut states = Gnat::new();
+        // One item: the distance is never evaluated.
+        states.add(root, |_, _| 0.0);
         Self {
-            states: vec![root],
+            states,
             parents: vec![0],
         }
     }
 
+    fn state(&self, i: usize) -> &St {
+        &self.states.items()[i]
+    }
+
     /// The states from the root to `i`.
     fn branch(&self, mut i: usize) -> Vec<St> {
-        let mut states = vec![self.states[i].clone()];
+        let mut states = vec![self.state(i).clone()];
         while self.parents[i] != i {
             i = self.parents[i];
-            states.push(self.states[i].clone());
+            states.push(self.state(i).clone());
         }
         states.reverse();
         states
@@ -89,6 +103,15 @@ impl<St: Clone> Tree<St> {
 impl RrtConnect {
     /// A valid path from the problem's start to its goal, or `None` when the sample or
     /// time budget ran out first.
+    ///
+    /// Runs [`RrtConnect::searches`] independent searches side by side (in parallel when
+    /// threads are free), each with its own random stream drawn from `rng`: RRT run
+    /// times are heavy-tailed, and the best of a few independent runs cuts the tail. The
+    /// schedule is counted in samples, not seconds (round `r` gives
+    /// [`ROUND_SAMPLES`] samples to each of the first `min(searches, 2^r)` searches;
+    /// of those that finish in a round, the one that needed the fewest samples wins,
+    /// then the lowest-numbered), so the path depends on the seed only, never on the
+    /// thread count or the machine — unless the time limit cuts the search short.
     pub fn plan<S: StateSpace>(
         &self,
         problem: &Problem<S>,
@@ -100,33 +123,93 @@ impl RrtConnect {
                 .is_some_and(|t| started.elapsed().as_secs_f64() >= t)
         };
         let range = self.range_fraction * problem.space.maximum_extent();
-        let mut from_start = Tree::new(problem.start.clone());
-        let mut from_goal = Tree::new(problem.goal.clone());
-        let mut start_grows = true;
-        for _ in 0..self.max_samples {
+        let mut searches: Vec<Search<S>> = (0..self.searches.max(1))
+            .map(|_| Search::new(problem, PlannerRng::seed_from_u64(rng.random::<u64>())))
+            .collect();
+        let mut round = 0u32;
+        while searches.iter().any(|s| s.samples < self.max_samples) {
             if out_of_time() {
                 return None;
             }
-            let q = problem.space.sample_uniform(rng);
+            let active = searches.len().min(1 << round.min(16));
+            round += 1;
+            let budget = self.max_samples;
+            let finished = searches[..active]
+                .par_iter_mut()
+                .enumerate()
+                .filter_map(|(k, search)| {
+                    let samples = ROUND_SAMPLES.min(budget.saturating_sub(search.samples));
+                    search
+                        .run(problem, range, samples, &out_of_time)
+                        .map(|(used, path)| (used, k, path))
+                })
+                .min_by_key(|&(used, k, _)| (used, k));
+            if let Some((_, _, path)) = finished {
+                return Some(path);
+            }
+        }
+        None
+    }
+}
+
+/// Samples each active search takes per round of [`RrtConnect::plan`].
+pub const ROUND_SAMPLES: u64 = 32;
+
+/// One bidirectional search: its two trees and its random stream.
+struct Search<S: StateSpace> {
+    from_start: Tree<S::State>,
+    from_goal: Tree<S::State>,
+    start_grows: bool,
+    rng: PlannerRng,
+    samples: u64,
+}
+
+impl<S: StateSpace> Search<S> {
+    fn new(problem: &Problem<S>, rng: PlannerRng) -> Self {
+        Self {
+            from_start: Tree::new(problem.start.clone()),
+            from_goal: Tree::new(problem.goal.clone()),
+            start_grows: true,
+            rng,
+            samples: 0,
+        }
+    }
+
+    /// Up to `samples` more samples; the path and how many samples of this call it took
+    /// once the trees meet.
+    fn run(
+        &mut self,
+        problem: &Problem<S>,
+        range: f64,
+        samples: u64,
+        out_of_time: &(impl Fn() -> bool + Sync),
+    ) -> Option<(u64, Path<S>)> {
+        for used in 1..=samples {
+            if out_of_time() {
+                return None;
+            }
+            self.samples += 1;
+            let q = problem.space.sample_uniform(&mut self.rng);
+            let start_grows = self.start_grows;
+            self.start_grows = !start_grows;
             let (grow, pull) = if start_grows {
-                (&mut from_start, &mut from_goal)
+                (&mut self.from_start, &mut self.from_goal)
             } else {
-                (&mut from_goal, &mut from_start)
+                (&mut self.from_goal, &mut self.from_start)
             };
             if let Extend::Advanced(i) | Extend::Reached(i) = extend(problem, grow, &q, range) {
-                let target = grow.states[i].clone();
+                let target = grow.state(i).clone();
                 loop {
                     match extend(problem, pull, &target, range) {
                         Extend::Advanced(_) if !out_of_time() => continue,
                         Extend::Reached(j) => {
                             let (s, g) = if start_grows { (i, j) } else { (j, i) };
-                            return Some(join(&from_start, s, &from_goal, g));
+                            return Some((used, join(&self.from_start, s, &self.from_goal, g)));
                         }
                         _ => break,
                     }
                 }
             }
-            start_grows = !start_grows;
         }
         None
     }
@@ -140,12 +223,10 @@ fn extend<S: StateSpace>(
     range: f64,
 ) -> Extend {
     let space = &problem.space;
+    let metric = |a: &S::State, b: &S::State| space.distance(a, b);
     let (near, d) = tree
         .states
-        .iter()
-        .enumerate()
-        .map(|(i, s)| (i, space.distance(s, target)))
-        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
+        .nearest(target, metric)
         .unwrap_or((0, f64::INFINITY));
     if d <= 1e-12 * space.maximum_extent() {
         return Extend::Reached(near);
@@ -154,14 +235,13 @@ fn extend<S: StateSpace>(
     let next = if reaches {
         target.clone()
     } else {
-        space.interpolate(&tree.states[near], target, range / d)
+        space.interpolate(tree.state(near), target, range / d)
     };
-    if !problem.is_valid(&next) || !problem.check_motion(&tree.states[near], &next) {
+    if !problem.is_valid(&next) || !problem.check_motion(tree.state(near), &next) {
         return Extend::Trapped;
     }
-    tree.states.push(next);
+    let i = tree.states.add(next, metric);
     tree.parents.push(near);
-    let i = tree.states.len() - 1;
     if reaches {
         Extend::Reached(i)
     } else {

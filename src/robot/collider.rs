@@ -168,7 +168,9 @@ impl RobotCollider {
                 let spheres = Robot::from_urdf_file(&path)?;
                 Self::with_geometry(robot, &spheres, model, srdf)
             }
-            CollisionModel::Meshes { .. } => Self::new(robot, model, srdf),
+            CollisionModel::Meshes { .. } | CollisionModel::ConvexParts => {
+                Self::new(robot, model, srdf)
+            }
         }
     }
 

@@ -7,6 +7,8 @@ use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
 use parry3d::math::{Pose, Rotation, Vector};
 use parry3d::shape::SharedShape;
+use parry3d::transformation::vhacd::VHACDParameters;
+use rayon::prelude::*;
 use std::collections::HashMap;
 use std::path::PathBuf;
 
@@ -24,21 +26,38 @@ pub enum CollisionModel {
     /// Collision spheres (a `*_spherized.urdf`): a fast approximation (the shared
     /// models are close to the meshes but not strictly outside them).
     Spheres,
+    /// Like `Meshes { exact: false }`, but a markedly concave mesh (its hull at least
+    /// [`CONCAVE_RATIO`] times its volume) has its hull's contacts confirmed on a convex
+    /// decomposition of the mesh (parry's V-HACD; every part is the hull of a piece of
+    /// the mesh's own triangles). Convex meshes cost exactly what hulls cost; concave
+    /// ones stop reporting contacts in their hollows (the UR5's forearm against its
+    /// wrist in folded poses).
+    ConvexParts,
 }
 
+/// A mesh whose convex hull is at least this many times its volume is decomposed by
+/// [`CollisionModel::ConvexParts`] (the Panda's meshes are all below 1.01; the UR5's
+/// forearm and upper arm are 1.54 and 1.46, the Robotiq gripper's parts 1.4–2.5).
+pub const CONCAVE_RATIO: f32 = 1.2;
+
+/// The default is [`CollisionModel::ConvexParts`]: hulls where the meshes are convex,
+/// and no false contacts in the hollows of concave ones (with plain hulls 93 of the
+/// UR5's 700 MotionBenchMaker start and goal states are in collision; with convex parts
+/// none is).
 impl Default for CollisionModel {
     fn default() -> Self {
-        CollisionModel::Meshes { exact: false }
+        CollisionModel::ConvexParts
     }
 }
 
 impl CollisionModel {
-    /// `"meshes"` (convex hulls), `"exact-meshes"` or `"spheres"`.
+    /// `"meshes"` (convex hulls), `"exact-meshes"`, `"spheres"` or `"convex-parts"`.
     pub fn as_str(self) -> &'static str {
         match self {
             CollisionModel::Meshes { exact: false } => "meshes",
             CollisionModel::Meshes { exact: true } => "exact-meshes",
             CollisionModel::Spheres => "spheres",
+            CollisionModel::ConvexParts => "convex-parts",
         }
     }
 }
@@ -46,12 +65,14 @@ impl CollisionModel {
 impl std::str::FromStr for CollisionModel {
     type Err = Error;
 
-    /// `"meshes"`, `"exact-meshes"` or `"spheres"` (the names of [`CollisionModel::as_str`]).
+    /// `"meshes"`, `"exact-meshes"`, `"spheres"` or `"convex-parts"` (the names of
+    /// [`CollisionModel::as_str`]).
     ///
     /// ```
     /// use pathmodes::robot::CollisionModel;
     /// assert_eq!("spheres".parse::<CollisionModel>().unwrap(), CollisionModel::Spheres);
     /// assert_eq!("exact-meshes".parse::<CollisionModel>().unwrap(), CollisionModel::Meshes { exact: true });
+    /// assert_eq!("convex-parts".parse::<CollisionModel>().unwrap(), CollisionModel::ConvexParts);
     /// assert!("boxes".parse::<CollisionModel>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Self> {
@@ -59,9 +80,10 @@ impl std::str::FromStr for CollisionModel {
             "meshes" => Ok(CollisionModel::Meshes { exact: false }),
             "exact-meshes" => Ok(CollisionModel::Meshes { exact: true }),
             "spheres" => Ok(CollisionModel::Spheres),
+            "convex-parts" => Ok(CollisionModel::ConvexParts),
             other => Err(Error::InvalidProblem {
                 message: format!(
-                    "unknown collision model {other:?}; known: meshes, exact-meshes, spheres"
+                    "unknown collision model {other:?}; known: meshes, exact-meshes, spheres, convex-parts"
                 ),
             }),
         }
@@ -73,7 +95,8 @@ impl std::str::FromStr for CollisionModel {
 pub struct LinkShape {
     /// Index of the link it belongs to.
     pub link: usize,
-    /// `"box"`, `"cylinder"`, `"sphere"`, `"capsule"`, `"convex hull"` or `"mesh"`.
+    /// `"box"`, `"cylinder"`, `"sphere"`, `"capsule"`, `"convex hull"`, `"convex parts"`
+    /// or `"mesh"`.
     pub kind: &'static str,
     /// The shape, in its own frame.
     pub shape: SharedShape,
@@ -87,8 +110,9 @@ pub struct LinkShape {
     pub is_ball: bool,
     /// The shape's bounding box in its own frame.
     pub local_aabb: Aabb,
-    /// With [`CollisionModel::Meshes`]` { exact: true }`, the triangle mesh that decides
-    /// when `shape` (its convex hull) touches something.
+    /// The finer shape that decides when `shape` (a convex hull) touches something: the
+    /// triangle mesh with [`CollisionModel::Meshes`]` { exact: true }`, the convex parts
+    /// of a concave mesh with [`CollisionModel::ConvexParts`].
     pub exact: Option<SharedShape>,
 }
 
@@ -120,8 +144,25 @@ pub(crate) fn build_link_shapes(
     geometry: &Robot,
     model: CollisionModel,
 ) -> Result<Vec<LinkShape>> {
+    // Meshes first, each file and scale once, in parallel (a convex decomposition takes
+    // tenths of a second); the first failing mesh in file order is the error reported.
+    let mut keys: Vec<(PathBuf, [f64; 3])> = Vec::new();
+    for c in geometry.links().iter().flat_map(|l| &l.collisions) {
+        if let LinkGeometry::Mesh { path, scale, .. } = &c.geometry
+            && !keys.iter().any(|(p, s)| p == path && s == scale)
+        {
+            keys.push((path.clone(), *scale));
+        }
+    }
+    let built: Vec<Result<(SharedShape, Option<SharedShape>)>> = keys
+        .par_iter()
+        .map(|(path, scale)| mesh_shapes(path, *scale, model))
+        .collect();
     let mut cache: HashMap<(PathBuf, [u64; 3]), (SharedShape, Option<SharedShape>)> =
         HashMap::new();
+    for ((path, scale), shapes) in keys.into_iter().zip(built) {
+        cache.insert((path, scale.map(f64::to_bits)), shapes?);
+    }
     let mut shapes = Vec::new();
     for source in geometry.links() {
         if source.collisions.is_empty() {
@@ -182,17 +223,17 @@ pub(crate) fn build_link_shapes(
                 }
                 LinkGeometry::Mesh { path, scale, .. } => {
                     let key = (path.clone(), scale.map(f64::to_bits));
-                    let want_exact = matches!(model, CollisionModel::Meshes { exact: true });
-                    let (hull, mesh) = match cache.get(&key) {
+                    let (hull, finer) = match cache.get(&key) {
                         Some(s) => s.clone(),
-                        None => {
-                            let s = mesh_shapes(path, *scale, want_exact)?;
-                            cache.insert(key, s.clone());
-                            s
-                        }
+                        None => mesh_shapes(path, *scale, model)?,
                     };
-                    exact = mesh;
-                    (hull, if want_exact { "mesh" } else { "convex hull" })
+                    let kind = match (&finer, model) {
+                        (None, _) => "convex hull",
+                        (Some(_), CollisionModel::ConvexParts) => "convex parts",
+                        (Some(_), _) => "mesh",
+                    };
+                    exact = finer;
+                    (hull, kind)
                 }
             };
             let sphere = shape.compute_local_bounding_sphere();
@@ -212,11 +253,13 @@ pub(crate) fn build_link_shapes(
     Ok(shapes)
 }
 
-/// The convex hull of a mesh file, and with `exact` its triangle mesh too.
+/// The convex hull of a mesh file, and the finer shape `model` confirms its contacts
+/// on: the triangle mesh (exact meshes), the convex parts of a concave mesh (convex
+/// parts), or none.
 fn mesh_shapes(
     path: &std::path::Path,
     scale: [f64; 3],
-    exact: bool,
+    model: CollisionModel,
 ) -> Result<(SharedShape, Option<SharedShape>)> {
     let mesh = load_mesh(path, scale)?;
     let hull = SharedShape::convex_hull(&mesh.vertices).ok_or_else(|| Error::Mesh {
@@ -226,12 +269,44 @@ fn mesh_shapes(
             mesh.vertices.len()
         ),
     })?;
-    if !exact {
-        return Ok((hull, None));
+    match model {
+        CollisionModel::Meshes { exact: true } => {}
+        CollisionModel::ConvexParts => {
+            let parts = concave(&hull, &mesh.vertices, &mesh.triangles)
+                .then(|| convex_parts(&mesh.vertices, &mesh.triangles));
+            return Ok((hull, parts));
+        }
+        _ => return Ok((hull, None)),
     }
     let trimesh = SharedShape::trimesh(mesh.vertices, mesh.triangles).map_err(|e| Error::Mesh {
         path: path.to_path_buf(),
         message: format!("not a usable triangle mesh: {e}"),
     })?;
     Ok((hull, Some(trimesh)))
+}
+
+/// Whether `hull` holds markedly more volume than the closed mesh it was built from
+/// ([`CONCAVE_RATIO`]; the volume by the divergence theorem, either orientation); a
+/// mesh that encloses no volume keeps its hull.
+fn concave(hull: &SharedShape, vertices: &[Vector], triangles: &[[u32; 3]]) -> bool {
+    let volume: f32 = triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| vertices[i as usize]);
+            a.dot(b.cross(c)) / 6.0
+        })
+        .sum();
+    let hull_volume = hull.mass_properties(1.0).mass();
+    volume.abs() > 0.0 && hull_volume >= CONCAVE_RATIO * volume.abs()
+}
+
+/// A convex decomposition of a mesh (V-HACD at a resolution of 32 voxels, at most 16
+/// parts): a compound of the hulls of the mesh's own triangles in each part.
+fn convex_parts(vertices: &[Vector], triangles: &[[u32; 3]]) -> SharedShape {
+    let params = VHACDParameters {
+        resolution: 32,
+        max_convex_hulls: 16,
+        ..VHACDParameters::default()
+    };
+    SharedShape::convex_decomposition_with_params(vertices, triangles, &params)
 }

@@ -89,7 +89,7 @@ pub struct RunArgs {
     /// Planning group (default: the request's `group_name`); with `--urdf`.
     #[arg(long, requires = "urdf")]
     pub group: Option<String>,
-    /// Collision model of the robot: `convex` (default), `exact`, `spheres`; with `--urdf`.
+    /// Collision model of the robot: `convex-parts` (default), `convex`, `exact`, `spheres`; with `--urdf`.
     #[arg(long, requires = "urdf")]
     pub model: Option<String>,
 }
@@ -215,7 +215,7 @@ pub struct BenchMbmArgs {
     /// Wall-clock limit per problem in seconds (a first path within it counts as solved).
     #[arg(long, default_value_t = 1.0)]
     pub time_limit: f64,
-    /// Collision model of the robot: `convex` (default), `exact`, `spheres`.
+    /// Collision model of the robot: `convex-parts` (default), `convex`, `exact`, `spheres`.
     #[arg(long)]
     pub model: Option<String>,
     /// Seed of every run.
