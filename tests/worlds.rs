@@ -30,7 +30,8 @@ fn every_world_finds_its_expected_modes() {
             });
             let ok = termination == Termination::Converged
                 && expect.modes.is_none_or(|m| m == n)
-                && expect.modes_min.is_none_or(|m| n >= m);
+                && expect.modes_min.is_none_or(|m| n >= m)
+                && expect.modes_max.is_none_or(|m| n <= m);
             eprintln!("{} seed {seed}: {n} modes ({termination})", file.display());
             if !ok {
                 failures.push(format!(

@@ -175,6 +175,10 @@ pub struct Expect {
     pub modes: Option<usize>,
     /// At least this many modes (when the exact number is not known).
     pub modes_min: Option<usize>,
+    /// At most this many modes (with `modes_min`, a range: e.g. when a local optimum
+    /// beside the distinct classes is found from some seeds only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub modes_max: Option<usize>,
 }
 
 /// A typed problem for whichever space the file named.

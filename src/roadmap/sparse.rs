@@ -4,12 +4,9 @@ use super::{Rule, UnionFind};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use petgraph::graph::{NodeIndex, UnGraph};
-use rayon::prelude::*;
+use crate::nearest::Gnat;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
-
-/// Roadmaps with at least this many vertices scan them for visible guards in parallel.
-const PARALLEL_SCAN: usize = 1024;
 
 /// Size of a roadmap, as reported in results.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -54,6 +51,8 @@ pub struct StepOutcome<State> {
 /// ```
 pub struct SparseRoadmap<S: StateSpace> {
     graph: UnGraph<S::State, f64>,
+    /// The vertices again (item `i` is node `i`), for the radius queries of a sample.
+    near: Gnat<S::State>,
     components: UnionFind,
     start: NodeIndex,
     goal: NodeIndex,
@@ -68,17 +67,12 @@ pub struct SparseRoadmap<S: StateSpace> {
 impl<S: StateSpace> SparseRoadmap<S> {
     /// A roadmap holding only the problem's start and goal.
     pub fn new(problem: &Problem<S>) -> Self {
-        let mut graph = UnGraph::default();
-        let mut components = UnionFind::default();
-        let start = graph.add_node(problem.start.clone());
-        components.push();
-        let goal = graph.add_node(problem.goal.clone());
-        components.push();
         let mut roadmap = Self {
-            graph,
-            components,
-            start,
-            goal,
+            graph: UnGraph::default(),
+            near: Gnat::new(),
+            components: UnionFind::default(),
+            start: NodeIndex::new(0),
+            goal: NodeIndex::new(1),
             failures: 0,
             max_failures: problem.params.max_failures,
             delta: problem.delta(),
@@ -86,6 +80,10 @@ impl<S: StateSpace> SparseRoadmap<S> {
             proposed: HashSet::new(),
             pending: Vec::new(),
         };
+        let (start, goal) = (
+            roadmap.add_vertex(problem, problem.start.clone()),
+            roadmap.add_vertex(problem, problem.goal.clone()),
+        );
         if problem.space.distance(&problem.start, &problem.goal) < roadmap.delta
             && problem.check_motion(&problem.start, &problem.goal)
         {
@@ -163,7 +161,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
         proposals: &mut Vec<Vec<S::State>>,
     ) -> Rule {
         if visible.is_empty() {
-            self.add_vertex(q);
+            self.add_vertex(problem, q);
             return Rule::Coverage;
         }
         // Connectivity: one edge to the nearest visible guard of each component.
@@ -177,7 +175,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
             }
         }
         if per_component.len() > 1 {
-            let n = self.add_vertex(q);
+            let n = self.add_vertex(problem, q);
             for v in per_component {
                 self.add_edge(problem, n, v);
                 self.propose(problem, n, proposals);
@@ -236,7 +234,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
             self.add_edge(problem, a, b);
             self.propose(problem, a, proposals);
         } else {
-            let n = self.add_vertex(q);
+            let n = self.add_vertex(problem, q);
             self.add_edge(problem, n, a);
             self.add_edge(problem, n, b);
             self.propose(problem, n, proposals);
@@ -245,25 +243,14 @@ impl<S: StateSpace> SparseRoadmap<S> {
 
     /// Guards within Δ of `q` with a free segment to it, nearest first.
     fn visible_guards(&self, problem: &Problem<S>, q: &S::State) -> Vec<(NodeIndex, f64)> {
-        // Distances to every vertex dominate a sample once the roadmap is large: then
-        // they are computed in parallel chunks (in vertex order, so the result is the
-        // sequential one). Below that, waking the worker threads costs more.
-        let nodes = self.graph.raw_nodes();
-        let near_guard = |(i, node): (usize, &petgraph::graph::Node<S::State>)| {
-            let d = problem.space.distance(q, &node.weight);
-            (d < self.delta).then_some((NodeIndex::new(i), d))
-        };
-        let mut near: Vec<(NodeIndex, f64)> = if nodes.len() >= PARALLEL_SCAN {
-            nodes
-                .par_iter()
-                .with_min_len(PARALLEL_SCAN / 2)
-                .enumerate()
-                .filter_map(near_guard)
-                .collect()
-        } else {
-            nodes.iter().enumerate().filter_map(near_guard).collect()
-        };
-        near.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+        // A metric-tree query instead of a distance to every vertex (that scan was most
+        // of a sample's cost on large roadmaps); same vertices, same order.
+        let near: Vec<(NodeIndex, f64)> = self
+            .near
+            .within(q, self.delta, |v, q| problem.space.distance(q, v))
+            .into_iter()
+            .map(|(i, d)| (NodeIndex::new(i), d))
+            .collect();
         // The rules only need the two nearest visible guards and one visible guard per
         // component: once two are known, skip the motion check for guards whose
         // component is already represented (it dominates the cost of a sample).
@@ -284,8 +271,10 @@ impl<S: StateSpace> SparseRoadmap<S> {
         visible
     }
 
-    fn add_vertex(&mut self, q: S::State) -> NodeIndex {
+    fn add_vertex(&mut self, problem: &Problem<S>, q: S::State) -> NodeIndex {
         self.components.push();
+        self.near
+            .add(q.clone(), |v, q| problem.space.distance(q, v));
         self.graph.add_node(q)
     }
 
