@@ -8,6 +8,8 @@ use anyhow::Context;
 use pathmodes::Termination;
 use pathmodes::io::{parse_problem, write_atomic};
 use serde::Serialize;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// A surface scenario with the numbers the paper reports for it (10 runs, the authors'
 /// machine, OMPL/C++).
@@ -131,60 +133,83 @@ fn spread(xs: &[f64]) -> Spread {
     }
 }
 
+/// What one run of one surface gave.
+struct RunFigures {
+    time_s: f64,
+    modes: usize,
+    vertices: usize,
+    converged: bool,
+    shared_classes: bool,
+}
+
 /// `pathmodes bench paper`.
+///
+/// The runs are independent, so they run side by side: one worker per thread of the pool
+/// (`--threads`), each estimating one run at a time on a single thread of its own. A run's
+/// time is then its one-core time whatever the thread count (the paper's runs were
+/// single-threaded too), and its modes are those of its seed (they never depend on the
+/// thread count). Results are reported in surface and seed order.
 pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
     anyhow::ensure!(args.runs >= 1, "--runs must be at least 1");
     let stop = interrupt::install();
     let bars = Bars::new(quiet);
+    let jobs: Vec<(usize, u32)> = (0..PAPER.len())
+        .flat_map(|i| (0..args.runs).map(move |run| (i, run)))
+        .collect();
+    let workers = rayon::current_num_threads().clamp(1, jobs.len().max(1));
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<RunFigures>>> =
+        Mutex::new((0..jobs.len()).map(|_| None).collect());
+    let first_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| {
+                let pool = match rayon::ThreadPoolBuilder::new().num_threads(1).build() {
+                    Ok(pool) => pool,
+                    Err(e) => {
+                        lock(&first_error).get_or_insert(e.into());
+                        return;
+                    }
+                };
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= jobs.len() || interrupt::raised(&stop) || lock(&first_error).is_some()
+                    {
+                        return;
+                    }
+                    let (i, run) = jobs[k];
+                    match pool.install(|| run_once(&PAPER[i], run, &args, &stop, &bars)) {
+                        Ok(figures) => lock(&results)[k] = figures,
+                        Err(e) => {
+                            lock(&first_error).get_or_insert(e);
+                            return;
+                        }
+                    }
+                }
+            });
+        }
+    });
+    if let Some(e) = first_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
+        return Err(e);
+    }
+    let results = results.into_inner().unwrap_or_else(|e| e.into_inner());
     let mut rows = Vec::new();
-    for paper in &PAPER {
-        if interrupt::raised(&stop) {
-            break;
+    for (i, paper) in PAPER.iter().enumerate() {
+        // The runs of this surface that completed (an interrupted run is left out).
+        let done: Vec<&RunFigures> = jobs
+            .iter()
+            .zip(&results)
+            .filter(|((j, _), _)| *j == i)
+            .filter_map(|(_, r)| r.as_ref())
+            .collect();
+        if done.is_empty() {
+            continue;
         }
-        let mut times = Vec::new();
-        let mut modes = Vec::new();
-        let mut vertices = Vec::new();
-        let mut converged = 0;
-        let mut shared_class_runs = 0;
-        for run in 0..args.runs {
-            let mut loaded = parse_problem(paper.text, paper.file.as_ref())?;
-            let params = loaded.problem.params_mut();
-            params.seed = u64::from(run) + 1;
-            params.max_cost_ratio = args.max_cost_ratio;
-            if let Some(t) = args.time_limit {
-                params.time_limit = Some(t);
-            }
-            params.validate()?;
-            bars.start(format!("{} seed {}", paper.surface, run + 1));
-            let mut set = estimate(&loaded.problem, &stop, &bars);
-            if set.termination == Termination::Interrupted {
-                break;
-            }
-            set.scene = Some(loaded.scene.clone());
-            pathmodes::homotopy::label_modes(&mut set);
-            let classes = set.classes.clone().unwrap_or_default();
-            shared_class_runs += usize::from(!classes.shared.is_empty());
-            bars.println(format!(
-                "{:>7} seed {:>3}: {} modes ({} classes), {:.3} s, {} vertices, {}",
-                paper.surface,
-                run + 1,
-                set.modes.len(),
-                classes.distinct,
-                set.time_s,
-                set.roadmap.vertices,
-                set.termination
-            ));
-            times.push(set.time_s);
-            modes.push(set.modes.len());
-            vertices.push(set.roadmap.vertices as f64);
-            converged += usize::from(set.converged);
-        }
-        if times.is_empty() {
-            break;
-        }
+        let times: Vec<f64> = done.iter().map(|r| r.time_s).collect();
+        let modes: Vec<usize> = done.iter().map(|r| r.modes).collect();
         rows.push(Row {
             surface: paper.surface.into(),
-            runs: times.len(),
+            runs: done.len(),
             time_s: spread(&times),
             modes: Range {
                 mean: modes.iter().sum::<usize>() as f64 / modes.len() as f64,
@@ -192,10 +217,10 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
                 max: modes.iter().copied().max().unwrap_or(0),
             },
             vertices: Mean {
-                mean: vertices.iter().sum::<f64>() / vertices.len() as f64,
+                mean: done.iter().map(|r| r.vertices as f64).sum::<f64>() / done.len() as f64,
             },
-            converged_runs: converged,
-            shared_class_runs,
+            converged_runs: done.iter().filter(|r| r.converged).count(),
+            shared_class_runs: done.iter().filter(|r| r.shared_classes).count(),
             paper: PaperFigures {
                 time_s: paper.t_mean,
                 time_std: paper.t_std,
@@ -227,6 +252,53 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
         .into());
     }
     Ok(())
+}
+
+/// Run `run` (seed `run + 1`) of `paper`'s surface; `None` when Ctrl-C stopped it.
+fn run_once(
+    paper: &PaperRow,
+    run: u32,
+    args: &BenchPaperArgs,
+    stop: &Arc<AtomicBool>,
+    bars: &Bars,
+) -> anyhow::Result<Option<RunFigures>> {
+    let mut loaded = parse_problem(paper.text, paper.file.as_ref())?;
+    let params = loaded.problem.params_mut();
+    params.seed = u64::from(run) + 1;
+    params.max_cost_ratio = args.max_cost_ratio;
+    if let Some(t) = args.time_limit {
+        params.time_limit = Some(t);
+    }
+    params.validate()?;
+    bars.start(format!("{} seed {}", paper.surface, run + 1));
+    let mut set = estimate(&loaded.problem, stop, bars);
+    if set.termination == Termination::Interrupted {
+        return Ok(None);
+    }
+    set.scene = Some(loaded.scene.clone());
+    pathmodes::homotopy::label_modes(&mut set);
+    let classes = set.classes.clone().unwrap_or_default();
+    bars.println(format!(
+        "{:>7} seed {:>3}: {} modes ({} classes), {:.3} s, {} vertices, {}",
+        paper.surface,
+        run + 1,
+        set.modes.len(),
+        classes.distinct,
+        set.time_s,
+        set.roadmap.vertices,
+        set.termination
+    ));
+    Ok(Some(RunFigures {
+        time_s: set.time_s,
+        modes: set.modes.len(),
+        vertices: set.roadmap.vertices,
+        converged: set.converged,
+        shared_classes: !classes.shared.is_empty(),
+    }))
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 fn print_table(rows: &[Row]) {
