@@ -75,10 +75,18 @@ fn every_ur5_start_and_goal_is_free_with_convex_parts() {
         .iter()
         .filter_map(|(scenario, scene, request)| {
             let loaded = robot.moveit_problem(scene, request, None);
-            loaded.err().map(|e| format!("{scenario} {}: {e}", request.display()))
+            loaded
+                .err()
+                .map(|e| format!("{scenario} {}: {e}", request.display()))
         })
         .collect();
-    assert!(bad.is_empty(), "{} of {}:\n{}", bad.len(), problems.len(), bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "{} of {}:\n{}",
+        bad.len(),
+        problems.len(),
+        bad.join("\n")
+    );
 }
 
 #[test]

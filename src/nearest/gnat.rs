@@ -163,7 +163,10 @@ fn split<T>(node: &mut Node, items: &[T], dist: &impl Fn(&T, &T) -> f64) {
     for &b in &bucket {
         let d: Vec<f64> = pivots.iter().map(|&p| dist(&items[b], &items[p])).collect();
         // A pivot goes under itself; the others under their nearest pivot.
-        let j = pivots.iter().position(|&p| p == b).unwrap_or_else(|| argmin(&d));
+        let j = pivots
+            .iter()
+            .position(|&p| p == b)
+            .unwrap_or_else(|| argmin(&d));
         for (i, &di) in d.iter().enumerate() {
             widen(&mut ranges[i * k + j], di);
         }

@@ -1,10 +1,10 @@
 //! [`SparseRoadmap`]: a visibility roadmap grown one sample at a time.
 
 use super::{Rule, UnionFind};
+use crate::nearest::Gnat;
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use petgraph::graph::{NodeIndex, UnGraph};
-use crate::nearest::Gnat;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 

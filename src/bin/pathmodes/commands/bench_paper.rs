@@ -173,8 +173,7 @@ pub fn bench_paper(args: BenchPaperArgs, quiet: bool) -> anyhow::Result<()> {
                 };
                 loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= jobs.len() || interrupt::raised(&stop) || lock(&first_error).is_some()
-                    {
+                    if k >= jobs.len() || interrupt::raised(&stop) || lock(&first_error).is_some() {
                         return;
                     }
                     let (i, run) = jobs[k];
