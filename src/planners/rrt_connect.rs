@@ -134,16 +134,22 @@ impl RrtConnect {
             let active = searches.len().min(1 << round.min(16));
             round += 1;
             let budget = self.max_samples;
-            let finished = searches[..active]
-                .par_iter_mut()
-                .enumerate()
-                .filter_map(|(k, search)| {
-                    let samples = ROUND_SAMPLES.min(budget.saturating_sub(search.samples));
-                    search
-                        .run(problem, range, samples, &out_of_time)
-                        .map(|(used, path)| (used, k, path))
-                })
-                .min_by_key(|&(used, k, _)| (used, k));
+            let step = |(k, search): (usize, &mut Search<S>)| {
+                let samples = ROUND_SAMPLES.min(budget.saturating_sub(search.samples));
+                search
+                    .run(problem, range, samples, &out_of_time)
+                    .map(|(used, path)| (used, k, path))
+            };
+            // A lone search runs inline: waking the pool costs more than an easy problem.
+            let finished = if active == 1 {
+                step((0, &mut searches[0]))
+            } else {
+                searches[..active]
+                    .par_iter_mut()
+                    .enumerate()
+                    .filter_map(&step)
+                    .min_by_key(|&(used, k, _)| (used, k))
+            };
             if let Some((_, _, path)) = finished {
                 return Some(path);
             }
@@ -153,7 +159,7 @@ impl RrtConnect {
 }
 
 /// Samples each active search takes per round of [`RrtConnect::plan`].
-pub const ROUND_SAMPLES: u64 = 32;
+pub const ROUND_SAMPLES: u64 = 128;
 
 /// One bidirectional search: its two trees and its random stream.
 struct Search<S: StateSpace> {
