@@ -4,6 +4,7 @@
 mod common;
 
 use pathmodes::Error;
+use pathmodes::collision::{PlacedShape, PoseSpec, ShapeSpec, World};
 use pathmodes::prelude::*;
 use pathmodes::robot::{
     ArmGroup, CollisionModel, JointKind, Robot, RobotCollider, Srdf, forward_kinematics,
@@ -263,5 +264,68 @@ fn shared_arm_spaces_pass_the_sanity_checks() {
         };
         let arm = Arm::new(robot.robot.clone(), robot.group.clone()).unwrap();
         sanity::check_space(&arm, 3, 200).unwrap();
+    }
+}
+
+/// Two unit cubes 2 m apart in one mesh file: their hull fills the gap between them.
+/// Plain hulls see a ball in the gap; convex parts (the default) see only a ball that
+/// touches a cube.
+#[test]
+fn convex_parts_see_the_gap_of_a_concave_mesh_that_hulls_fill() {
+    let dir = common::scratch("robot-concave-mesh");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut obj = String::new();
+    for (k, x0) in [0.0, 3.0].into_iter().enumerate() {
+        for v in 0..8 {
+            let (x, y, z) = (
+                x0 + f64::from(v & 1),
+                f64::from((v >> 1) & 1),
+                f64::from(v >> 2),
+            );
+            obj += &format!("v {x} {y} {z}\n");
+        }
+        let o = 8 * k + 1;
+        for f in [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ] {
+            obj += &format!("f {} {} {} {}\n", o + f[0], o + f[1], o + f[2], o + f[3]);
+        }
+    }
+    std::fs::write(dir.join("two_cubes.obj"), obj).unwrap();
+    let body = r#"<link name="a"><collision><geometry><mesh filename="two_cubes.obj"/></geometry></collision></link>"#;
+    std::fs::write(dir.join("r.urdf"), urdf(body)).unwrap();
+    let robot = Robot::from_urdf_file(&dir.join("r.urdf")).unwrap();
+    let poses = pathmodes::robot::forward_kinematics(&robot, &[]);
+    let ball_at = |x: f64| {
+        let ball = PlacedShape::new(
+            ShapeSpec::Sphere { radius: 0.2 },
+            PoseSpec {
+                xyz: [x, 0.5, 0.5],
+                ..Default::default()
+            },
+        );
+        World::from_specs(&[ball], Path::new(".")).unwrap()
+    };
+    let hit = |model: CollisionModel, x: f64| {
+        RobotCollider::new(&robot, model, None)
+            .unwrap()
+            .world_contact(&poses, &ball_at(x), &mut Default::default())
+            .is_some()
+    };
+    let parts = RobotCollider::new(&robot, CollisionModel::default(), None).unwrap();
+    assert_eq!(parts.shapes()[0].kind, "convex parts");
+    // In the gap: only the hull touches it.
+    assert!(hit(CollisionModel::Meshes { exact: false }, 2.0));
+    assert!(!hit(CollisionModel::default(), 2.0));
+    assert!(!hit(CollisionModel::Meshes { exact: true }, 2.0));
+    // Against either cube: every model.
+    for x in [1.1, 2.9] {
+        assert!(hit(CollisionModel::default(), x), "x = {x}");
+        assert!(hit(CollisionModel::Meshes { exact: false }, x), "x = {x}");
     }
 }

@@ -47,6 +47,33 @@ fn paths_are_valid_and_deterministic_on_plane_se2_and_se3_worlds() {
     }
 }
 
+/// The portfolio's searches run in parallel, but its rounds are counted in samples: the
+/// path is the same on one thread as on two (narrow passages, where several searches
+/// run, and an arm).
+#[test]
+fn the_path_does_not_depend_on_the_thread_count() {
+    for name in [
+        "se2-narrow-window.toml",
+        "se2-turn-slot.toml",
+        "arm6-bar.toml",
+    ] {
+        let file = common::root().join("worlds").join(name);
+        let loaded = load_problem(&file).unwrap();
+        with_problem!(&loaded.problem, p => {
+            let on = |threads: usize, seed: u64| {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap()
+                    .install(|| plan(p, seed))
+            };
+            for seed in 1..=4 {
+                assert_eq!(on(1, seed), on(2, seed), "{name} seed {seed}");
+            }
+        });
+    }
+}
+
 #[test]
 fn a_blocked_query_gives_none_within_the_budget() {
     use pathmodes::space::Plane;
