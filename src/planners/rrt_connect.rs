@@ -56,11 +56,12 @@ impl Default for RrtConnect {
     }
 }
 
-/// A tree of states, each with the index of its parent (the root is its own parent);
-/// the states are in a [`Gnat`] for the nearest-state queries.
+/// A tree of states, each with the index of its parent (the root is its own parent),
+/// indexed by a [`Gnat`] for the nearest-state queries.
 struct Tree<St> {
-    states: Gnat<St>,
+    states: Vec<St>,
     parents: Vec<usize>,
+    index: Gnat,
 }
 
 /// What one extension did.
@@ -75,25 +76,22 @@ enum Extend {
 
 impl<St: Clone> Tree<St> {
     fn new(root: St) -> Self {
-        let mut states = Gnat::new();
+        let mut index = Gnat::new();
         // One item: the distance is never evaluated.
-        states.add(root, |_, _| 0.0);
+        index.add(|_, _| 0.0);
         Self {
-            states,
+            states: vec![root],
             parents: vec![0],
+            index,
         }
-    }
-
-    fn state(&self, i: usize) -> &St {
-        &self.states.items()[i]
     }
 
     /// The states from the root to `i`.
     fn branch(&self, mut i: usize) -> Vec<St> {
-        let mut states = vec![self.state(i).clone()];
+        let mut states = vec![self.states[i].clone()];
         while self.parents[i] != i {
             i = self.parents[i];
-            states.push(self.state(i).clone());
+            states.push(self.states[i].clone());
         }
         states.reverse();
         states
@@ -204,7 +202,7 @@ impl<S: StateSpace> Search<S> {
                 (&mut self.from_goal, &mut self.from_start)
             };
             if let Extend::Advanced(i) | Extend::Reached(i) = extend(problem, grow, &q, range) {
-                let target = grow.state(i).clone();
+                let target = grow.states[i].clone();
                 loop {
                     match extend(problem, pull, &target, range) {
                         Extend::Advanced(_) if !out_of_time() => continue,
@@ -229,10 +227,9 @@ fn extend<S: StateSpace>(
     range: f64,
 ) -> Extend {
     let space = &problem.space;
-    let metric = |a: &S::State, b: &S::State| space.distance(a, b);
     let (near, d) = tree
-        .states
-        .nearest(target, metric)
+        .index
+        .nearest(|i| space.distance(&tree.states[i], target))
         .unwrap_or((0, f64::INFINITY));
     if d <= 1e-12 * space.maximum_extent() {
         return Extend::Reached(near);
@@ -241,13 +238,17 @@ fn extend<S: StateSpace>(
     let next = if reaches {
         target.clone()
     } else {
-        space.interpolate(tree.state(near), target, range / d)
+        space.interpolate(&tree.states[near], target, range / d)
     };
-    if !problem.is_valid(&next) || !problem.check_motion(tree.state(near), &next) {
+    if !problem.is_valid(&next) || !problem.check_motion(&tree.states[near], &next) {
         return Extend::Trapped;
     }
-    let i = tree.states.add(next, metric);
+    tree.states.push(next);
     tree.parents.push(near);
+    let states = &tree.states;
+    let i = tree
+        .index
+        .add(|a, b| space.distance(&states[a], &states[b]));
     if reaches {
         Extend::Reached(i)
     } else {

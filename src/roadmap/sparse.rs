@@ -51,8 +51,9 @@ pub struct StepOutcome<State> {
 /// ```
 pub struct SparseRoadmap<S: StateSpace> {
     graph: UnGraph<S::State, f64>,
-    /// The vertices again (item `i` is node `i`), for the radius queries of a sample.
-    near: Gnat<S::State>,
+    /// An index over the vertices (item `i` is node `i`), for the radius queries of a
+    /// sample.
+    near: Gnat,
     components: UnionFind,
     start: NodeIndex,
     goal: NodeIndex,
@@ -247,7 +248,9 @@ impl<S: StateSpace> SparseRoadmap<S> {
         // of a sample's cost on large roadmaps); same vertices, same order.
         let near: Vec<(NodeIndex, f64)> = self
             .near
-            .within(q, self.delta, |v, q| problem.space.distance(q, v))
+            .within(self.delta, |v| {
+                problem.space.distance(q, &self.graph[NodeIndex::new(v)])
+            })
             .into_iter()
             .map(|(i, d)| (NodeIndex::new(i), d))
             .collect();
@@ -273,9 +276,14 @@ impl<S: StateSpace> SparseRoadmap<S> {
 
     fn add_vertex(&mut self, problem: &Problem<S>, q: S::State) -> NodeIndex {
         self.components.push();
-        self.near
-            .add(q.clone(), |v, q| problem.space.distance(q, v));
-        self.graph.add_node(q)
+        let n = self.graph.add_node(q);
+        let graph = &self.graph;
+        self.near.add(|a, b| {
+            problem
+                .space
+                .distance(&graph[NodeIndex::new(b)], &graph[NodeIndex::new(a)])
+        });
+        n
     }
 
     fn add_edge(&mut self, problem: &Problem<S>, a: NodeIndex, b: NodeIndex) {

@@ -9,7 +9,7 @@ use parry3d::math::{Pose, Rotation, Vector};
 use parry3d::shape::SharedShape;
 use parry3d::transformation::vhacd::VHACDParameters;
 use rayon::prelude::*;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::path::PathBuf;
 
 /// How a robot's links are represented for collision checking.
@@ -147,9 +147,10 @@ pub(crate) fn build_link_shapes(
     // Meshes first, each file and scale once, in parallel (a convex decomposition takes
     // tenths of a second); the first failing mesh in file order is the error reported.
     let mut keys: Vec<(PathBuf, [f64; 3])> = Vec::new();
+    let mut seen = HashSet::new();
     for c in geometry.links().iter().flat_map(|l| &l.collisions) {
         if let LinkGeometry::Mesh { path, scale, .. } = &c.geometry
-            && !keys.iter().any(|(p, s)| p == path && s == scale)
+            && seen.insert(mesh_key(path, *scale))
         {
             keys.push((path.clone(), *scale));
         }
@@ -158,10 +159,9 @@ pub(crate) fn build_link_shapes(
         .par_iter()
         .map(|(path, scale)| mesh_shapes(path, *scale, model))
         .collect();
-    let mut cache: HashMap<(PathBuf, [u64; 3]), (SharedShape, Option<SharedShape>)> =
-        HashMap::new();
-    for ((path, scale), shapes) in keys.into_iter().zip(built) {
-        cache.insert((path, scale.map(f64::to_bits)), shapes?);
+    let mut cache: HashMap<MeshKey, (SharedShape, Option<SharedShape>)> = HashMap::new();
+    for ((path, scale), shapes) in keys.iter().zip(built) {
+        cache.insert(mesh_key(path, *scale), shapes?);
     }
     let mut shapes = Vec::new();
     for source in geometry.links() {
@@ -222,11 +222,8 @@ pub(crate) fn build_link_shapes(
                     (SharedShape::cylinder(h, r), "cylinder")
                 }
                 LinkGeometry::Mesh { path, scale, .. } => {
-                    let key = (path.clone(), scale.map(f64::to_bits));
-                    let (hull, finer) = match cache.get(&key) {
-                        Some(s) => s.clone(),
-                        None => mesh_shapes(path, *scale, model)?,
-                    };
+                    // Every mesh of `geometry` was built above.
+                    let (hull, finer) = cache[&mesh_key(path, *scale)].clone();
                     let kind = match (&finer, model) {
                         (None, _) => "convex hull",
                         (Some(_), CollisionModel::ConvexParts) => "convex parts",
@@ -251,6 +248,13 @@ pub(crate) fn build_link_shapes(
         }
     }
     Ok(shapes)
+}
+
+/// A mesh file at a scale, as a map key.
+type MeshKey = (PathBuf, [u64; 3]);
+
+fn mesh_key(path: &std::path::Path, scale: [f64; 3]) -> MeshKey {
+    (path.to_path_buf(), scale.map(f64::to_bits))
 }
 
 /// The convex hull of a mesh file, and the finer shape `model` confirms its contacts
