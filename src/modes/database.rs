@@ -1,7 +1,7 @@
 //! [`ModeDatabase`]: stores candidate paths, optimizes them one iteration at a time and
 //! merges equivalent ones.
 
-use super::{Mode, hausdorff, point_hausdorff};
+use super::{Mode, deforms_into, hausdorff, point_hausdorff};
 use crate::optimize::PathOptimizer;
 use crate::problem::{ModeDistance, Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
@@ -39,6 +39,23 @@ pub(crate) fn iteration_seed(seed: u64, id: u64, iteration: u64) -> u64 {
 /// The spacing of the densified paths that equivalence tests compare: ε / 5.
 pub(crate) fn comparison_step<S: StateSpace>(problem: &Problem<S>) -> f64 {
     problem.params.epsilon / 5.0
+}
+
+/// Whether two modes are within `r` of each other (by the measure of [`equivalent`]).
+fn within<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>, r: f64) -> bool {
+    let kind = problem.params.equivalence;
+    let by_position = problem.params.mode_distance == ModeDistance::Position;
+    match (&a.dense_positions, &b.dense_positions) {
+        (Some(pa), Some(pb)) if by_position => point_hausdorff(pa, pb, kind, r) < r,
+        _ => hausdorff(&problem.space, &a.dense, &b.dense, kind, r) < r,
+    }
+}
+
+/// Whether two converged modes are one class though farther apart than ε: within Δ of
+/// each other, and one deforms into the other without collision ([`deforms_into`]).
+fn deformable<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
+    within(problem, a, b, problem.delta().max(problem.params.epsilon))
+        && deforms_into(problem, &a.path, &b.path, 0.5 * problem.params.epsilon)
 }
 
 /// Whether two modes are one: closer than ε (positions of rigid bodies under
@@ -126,7 +143,9 @@ impl<S: StateSpace> ModeDatabase<S> {
         let seed = iteration_seed(problem.params.seed, mode.id, mode.iterations);
         let next = optimizer.iterate(problem, &mode.path, seed);
         let (p, eps_e, n_e) = (problem, problem.params.epsilon_e, problem.params.n_e);
+        let (id, was) = (self.modes[i].id, self.modes[i].converged);
         self.modes[i].update(p, next, self.step, eps_e, n_e);
+        let converged_now = self.modes[i].converged && !was;
         if let Some(j) = self.equivalent_to(problem, &self.modes[i], Some(i)) {
             self.merges += 1;
             let drop = if self.modes[i].cost < self.modes[j].cost {
@@ -136,7 +155,22 @@ impl<S: StateSpace> ModeDatabase<S> {
             };
             self.modes.remove(drop);
         }
+        if converged_now {
+            self.merge_deformable(problem, &[id]);
+        }
         true
+    }
+
+    /// Whether `path` (a proposal, not yet optimized) is the class of a stored mode: within
+    /// 2Δ of it and deforming into it without collision. Proposals it holds would only
+    /// be optimized into that mode and merged.
+    pub fn has_class_of(&self, problem: &Problem<S>, path: &[S::State]) -> bool {
+        let candidate = Mode::new(problem, u64::MAX, path.to_vec(), self.step);
+        let reach = 2.0 * problem.delta().max(problem.params.epsilon);
+        self.modes.par_iter().any(|m| {
+            within(problem, &candidate, m, reach)
+                && deforms_into(problem, path, &m.path, 0.5 * problem.params.epsilon)
+        })
     }
 
     /// Number of modes that have not converged.
@@ -220,10 +254,15 @@ impl<S: StateSpace> ModeDatabase<S> {
         let (eps_e, n_e) = (problem.params.epsilon_e, problem.params.n_e);
         let step = self.step;
         let mut ids = Vec::with_capacity(optimized.len());
+        let mut newly_converged = Vec::new();
         for Optimized { id, path } in optimized {
             if let Some(mode) = self.modes.iter_mut().find(|m| m.id == id) {
+                let was = mode.converged;
                 mode.update(problem, path, step, eps_e, n_e);
                 ids.push(id);
+                if mode.converged && !was {
+                    newly_converged.push(id);
+                }
             }
         }
         for id in ids {
@@ -231,6 +270,30 @@ impl<S: StateSpace> ModeDatabase<S> {
                 continue;
             };
             if let Some(j) = self.equivalent_to(problem, &self.modes[i], Some(i)) {
+                self.merges += 1;
+                let drop = if self.modes[i].cost < self.modes[j].cost {
+                    j
+                } else {
+                    i
+                };
+                self.modes.remove(drop);
+            }
+        }
+        self.merge_deformable(problem, &newly_converged);
+    }
+
+    /// Merge each mode of `ids` that is still stored (in order) with the first other
+    /// converged mode it deforms into ([`deformable`]); the cheaper stays.
+    fn merge_deformable(&mut self, problem: &Problem<S>, ids: &[u64]) {
+        for &id in ids {
+            let Some(i) = self.modes.iter().position(|m| m.id == id) else {
+                continue;
+            };
+            let mode = &self.modes[i];
+            let other = self.modes.par_iter().enumerate().position_first(|(j, m)| {
+                j != i && m.converged && deformable(problem, mode, m)
+            });
+            if let Some(j) = other {
                 self.merges += 1;
                 let drop = if self.modes[i].cost < self.modes[j].cost {
                     j

@@ -4,12 +4,16 @@ use super::{Estimate, ModeDatabase, Progress, Termination};
 use crate::optimize::{PathOptimizer, Simplifier};
 use crate::planners::{RrtConnect, SeedPlanner};
 use crate::problem::Problem;
-use crate::roadmap::SparseRoadmap;
+use crate::roadmap::{PairLimits, SparseRoadmap};
 use crate::space::{PlannerRng, StateSpace};
 use rand::SeedableRng;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
+
+/// Roadmaps larger than this get no pair sweep: its all-pairs distances take
+/// `vertices²` memory (8 bytes each, plus 4 for the predecessors).
+const MAX_PAIR_VERTICES: usize = 4000;
 
 /// What [`Estimator::with_progress`] calls once per iteration.
 type ProgressObserver<'a> = Box<dyn Fn(&Progress) + Send + Sync + 'a>;
@@ -124,6 +128,33 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                     });
                     if let Some(t) = stopped {
                         break t;
+                    }
+                    if params.pair_sweep {
+                        let limits = PairLimits {
+                            cost_ratio: params
+                                .pair_cost_ratio
+                                .max(1.25 * params.max_cost_ratio.unwrap_or(1.0)),
+                            separation: params.epsilon,
+                            max_proposals: roadmap.stats().vertices / 2,
+                            max_examined: 4 * roadmap.stats().vertices,
+                            max_vertices: MAX_PAIR_VERTICES,
+                        };
+                        let db = &database;
+                        let pairs =
+                            roadmap.sweep_pairs(problem, limits, |path| !db.has_class_of(problem, path));
+                        let mut pairs = pairs.into_iter().peekable();
+                        let mut stopped = None;
+                        while pairs.peek().is_some() {
+                            stopped = self.stop_condition(started, iterations);
+                            if stopped.is_some() {
+                                break;
+                            }
+                            let batch: Vec<_> = pairs.by_ref().take(BATCH).collect();
+                            database.propose_all(problem, &*self.optimizer, batch);
+                        }
+                        if let Some(t) = stopped {
+                            break t;
+                        }
                     }
                 }
             }

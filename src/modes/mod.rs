@@ -2,6 +2,7 @@
 
 mod compress;
 mod database;
+mod deformation;
 mod estimator;
 mod hausdorff;
 mod mode;
@@ -13,6 +14,7 @@ mod termination;
 
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
 pub use database::{ModeDatabase, Optimized};
+pub use deformation::deforms_into;
 pub use estimator::Estimator;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
 pub(crate) use hausdorff::{point_hausdorff, positions};

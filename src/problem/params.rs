@@ -38,6 +38,14 @@ pub struct PlannerParams {
     /// more (an extension of the paper: it makes the modes found independent of the order
     /// in which the roadmap grew).
     pub final_sweep: bool,
+    /// With the final sweep, also propose paths through *pairs* of via vertices
+    /// (`start → a → b → goal`), pruned by cost and kept apart from each other: the
+    /// classes that bend one way round one obstacle and the other way round the next,
+    /// which no path through a single vertex is (an extension of the paper).
+    pub pair_sweep: bool,
+    /// Pair proposals cost at most this many times the shortest roadmap path (or
+    /// 1.25 × `max_cost_ratio`, if larger).
+    pub pair_cost_ratio: f64,
     /// Report only modes at most this many times as long as the shortest one (none when
     /// absent). Surfaces such as the torus and the Klein bottle have infinitely many
     /// classes of ever longer paths; which of the long ones the roadmap proposes is
@@ -111,6 +119,8 @@ impl Default for PlannerParams {
             epsilon_e: 0.01,
             n_e: 10,
             final_sweep: true,
+            pair_sweep: true,
+            pair_cost_ratio: 2.0,
             max_cost_ratio: None,
             equivalence: Equivalence::Symmetric,
             mode_distance: ModeDistance::Position,
@@ -132,6 +142,14 @@ impl PlannerParams {
             ("epsilon", self.epsilon),
             ("resolution", self.resolution),
         ];
+        if !(self.pair_cost_ratio.is_finite() && self.pair_cost_ratio >= 1.0) {
+            return Err(Error::InvalidProblem {
+                message: format!(
+                    "planner.pair_cost_ratio must be a number ≥ 1, got {}",
+                    self.pair_cost_ratio
+                ),
+            });
+        }
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
                 return Err(Error::InvalidProblem {

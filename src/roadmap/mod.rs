@@ -3,7 +3,9 @@
 mod rules;
 mod sparse;
 mod union_find;
+mod via_pairs;
 
 pub use rules::Rule;
 pub use sparse::{RoadmapStats, SparseRoadmap, StepOutcome};
 pub use union_find::UnionFind;
+pub use via_pairs::{PairLimits, pair_sequences};

@@ -1,5 +1,6 @@
 //! [`SparseRoadmap`]: a visibility roadmap grown one sample at a time.
 
+use super::via_pairs::{PairLimits, pair_sequences};
 use super::{Rule, UnionFind};
 use crate::nearest::Gnat;
 use crate::problem::{Path, Problem};
@@ -7,6 +8,11 @@ use crate::space::{PlannerRng, StateSpace};
 use petgraph::graph::{NodeIndex, UnGraph};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
+
+/// The key of a vertex sequence in the set of proposed ones.
+fn key(seq: &[usize]) -> Vec<u32> {
+    seq.iter().map(|&v| v as u32).collect()
+}
 
 /// Size of a roadmap, as reported in results.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -331,6 +337,44 @@ impl<S: StateSpace> SparseRoadmap<S> {
         let mut proposals = Vec::new();
         self.propose(problem, NodeIndex::new(vertex), &mut proposals);
         proposals.pop()
+    }
+
+    /// Proposals through pairs of via vertices (see [`pair_sequences`]): the classes that
+    /// bend one way round one obstacle and the other way round the next, which no path
+    /// through a single vertex is. `keep` is asked about each candidate (the estimator
+    /// refuses paths that deform into a mode it has); vertex sequences proposed before
+    /// are not proposed again.
+    pub fn sweep_pairs(
+        &mut self,
+        problem: &Problem<S>,
+        limits: PairLimits,
+        mut keep: impl FnMut(&[S::State]) -> bool,
+    ) -> Vec<Path<S>> {
+        let (s, g) = (self.start.index(), self.goal.index());
+        if !self.components.same(s, g) {
+            return Vec::new();
+        }
+        let graph = &self.graph;
+        let states = |seq: &[usize]| -> Path<S> {
+            seq.iter().map(|&v| graph[NodeIndex::new(v)].clone()).collect()
+        };
+        let sequences = pair_sequences(
+            graph,
+            s,
+            g,
+            limits,
+            |a, b| {
+                problem
+                    .space
+                    .distance(&graph[NodeIndex::new(a)], &graph[NodeIndex::new(b)])
+            },
+            |seq| !self.proposed.contains(&key(seq)) && keep(&states(seq)),
+        );
+        let out = sequences.iter().map(|seq| states(seq)).collect();
+        for seq in &sequences {
+            self.proposed.insert(key(seq));
+        }
+        out
     }
 
     /// Propose start → `via` → goal when `via` is connected to both.

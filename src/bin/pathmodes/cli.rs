@@ -172,6 +172,39 @@ pub enum BenchCommand {
     Roadmap(BenchRoadmapArgs),
     /// Run MotionBenchMaker problems (MoveIt scene + request YAML) for one robot.
     Mbm(BenchMbmArgs),
+    /// Mode recall and false modes on seeded random plane worlds, against the taut-path
+    /// ground truth of `verify`.
+    Recall(BenchRecallArgs),
+}
+
+/// `pathmodes bench recall`.
+#[derive(Debug, clap::Args)]
+pub struct BenchRecallArgs {
+    /// Number of random worlds.
+    #[arg(long, default_value_t = 50)]
+    pub worlds: usize,
+    /// Runs per world (seeds 1..=K).
+    #[arg(long, default_value_t = 3)]
+    pub seeds: u64,
+    /// Seed of the world generator.
+    #[arg(long, default_value_t = 1)]
+    pub world_seed: u64,
+    /// Wall-clock limit of each run in seconds.
+    #[arg(long, default_value_t = 30.0)]
+    pub time_limit: f64,
+    /// Write the report as JSON to this file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write each generated world as a problem file into this folder.
+    #[arg(long)]
+    pub save_worlds: Option<PathBuf>,
+    /// Also run this many worlds whose gaps may be narrower than 1 % of the extent
+    /// (reported apart: no sampling planner finds those reliably).
+    #[arg(long, default_value_t = 0)]
+    pub narrow_worlds: usize,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
 /// `pathmodes bench roadmap`.

@@ -2,10 +2,12 @@
 
 mod bench_mbm;
 mod bench_paper;
+mod bench_recall;
 mod bench_roadmap;
 mod compress;
 mod export;
 mod inspect;
+mod recall_world;
 mod render;
 mod report;
 mod result_file;
@@ -46,6 +48,12 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         }) => {
             threads::use_threads(args.threads)?;
             bench_mbm::bench_mbm(args)
+        }
+        Some(Command::Bench {
+            which: BenchCommand::Recall(args),
+        }) => {
+            threads::use_threads(args.threads)?;
+            bench_recall::bench_recall(args, quiet)
         }
     }
 }
