@@ -1,4 +1,4 @@
-//! URDF arm kinematics and collision checks on the shared Panda (../shared/data).
+//! URDF arm kinematics and collision checks on the repository's Panda (robots/panda, benches/mbm).
 //!
 //! - `arm/panda_fk`: forward kinematics of every link at one configuration
 //!   (target ≤ 1 µs).
@@ -10,8 +10,7 @@
 //!
 //! Times are the benchmark thread's **CPU time** (`CLOCK_THREAD_CPUTIME_ID`), not wall
 //! time, so that other processes on a loaded machine do not count. Run with
-//! `cargo bench --bench arm`. Without the shared data it prints a note and measures
-//! nothing.
+//! `cargo bench --bench arm`.
 
 use criterion::measurement::{Measurement, ValueFormatter};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -89,16 +88,11 @@ impl ValueFormatter for Nanoseconds {
     }
 }
 
-fn shared(relative: &str) -> Option<PathBuf> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data")
-        .join(relative);
-    if path.exists() {
-        Some(path)
-    } else {
-        eprintln!("SKIPPED: {} is missing", path.display());
-        None
-    }
+/// A file or folder of the repository (the Panda and the MotionBenchMaker problems).
+fn data(relative: &str) -> PathBuf {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
+    assert!(path.exists(), "{} is missing", path.display());
+    path
 }
 
 /// The start joint values of the request (Panda joints 1–7, in order).
@@ -110,12 +104,8 @@ fn start_state(request: &Path) -> Vec<f64> {
 }
 
 fn bench_arm(c: &mut Criterion<CpuTime>) {
-    let (Some(dir), Some(problem)) = (
-        shared("robots/panda"),
-        shared("mbm/panda/bookshelf_small_panda"),
-    ) else {
-        return;
-    };
+    let dir = data("robots/panda");
+    let problem = data("benches/mbm/panda/bookshelf_small_panda");
     let robot = Arc::new(Robot::from_urdf_file(&dir.join("panda.urdf")).unwrap());
     let spheres = Robot::from_urdf_file(&dir.join("panda_spherized.urdf")).unwrap();
     let srdf = Srdf::from_file(&dir.join("panda.srdf")).unwrap();

@@ -3,7 +3,7 @@
 //! - `state/box_body_100_boxes/{parry,rapier}`: SE(3) state checks of a box body among
 //!   100 random boxes, with each broad phase (acceptance: ≥ 2 M checks/s).
 //! - `state/convex_mesh_body_100_boxes`: the same with the convex hull of a real mesh
-//!   (the Panda's link 3 from ../shared/data when present, otherwise a generated hull)
+//!   (the Panda's link 3 from robots/panda)
 //!   as the body (acceptance: ≥ 0.5 M checks/s).
 //! - `motion/window_wall_{near,crossing}/{discrete,continuous}/{parry,rapier}`: segment
 //!   checks of a box body near / across a wall with windows, at the default resolution
@@ -55,37 +55,12 @@ fn hundred_boxes(rng: &mut PlannerRng) -> Vec<PlacedShape> {
         .collect()
 }
 
-/// The Panda's link 3 collision mesh if the shared data is there, else a generated
-/// cloud of points on an ellipsoid written as OBJ.
+/// The Panda's link 3 collision mesh (robots/panda), scaled 1.5×.
 fn mesh_file() -> (PathBuf, [f64; 3]) {
     let real = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data/robots/panda/meshes/collision/link3.obj");
-    if real.exists() {
-        return (real, [1.5; 3]);
-    }
-    eprintln!(
-        "collision bench: {} missing; using a generated hull",
-        real.display()
-    );
-    let mut rng = PlannerRng::seed_from_u64(5);
-    let mut obj = String::new();
-    for _ in 0..200 {
-        let (u, v): (f64, f64) = (
-            rng.random_range(0.0..std::f64::consts::TAU),
-            rng.random_range(-1.0..1.0),
-        );
-        let r = (1.0 - v * v).sqrt();
-        obj += &format!(
-            "v {} {} {}\n",
-            0.3 * r * u.cos(),
-            0.15 * r * u.sin(),
-            0.1 * v
-        );
-    }
-    obj += "f 1 2 3\n";
-    let path = std::env::temp_dir().join("pathmodes-bench-hull.obj");
-    std::fs::write(&path, obj).expect("write the generated mesh");
-    (path, [1.0; 3])
+        .join("robots/panda/meshes/collision/link3.obj");
+    assert!(real.exists(), "{} is missing", real.display());
+    (real, [1.5; 3])
 }
 
 fn states(space: &Se3, seed: u64) -> Vec<Se3State> {

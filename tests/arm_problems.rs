@@ -1,5 +1,5 @@
 //! Arm problems: problem files with `[space] kind = "arm"`, `pathmodes run --urdf` on
-//! MoveIt files (a MotionBenchMaker problem from ../shared/data, and the project's arm6
+//! MoveIt files (a MotionBenchMaker problem from benches/mbm, and the project's arm6
 //! with its finger held), and bad inputs that give clear errors with exit code 3.
 
 mod common;
@@ -129,20 +129,18 @@ fn bad_arm_problem_files_say_what_is_wrong() {
     }
 }
 
-fn mbm(relative: &str) -> Option<PathBuf> {
-    common::shared(relative)
+fn mbm(relative: &str) -> PathBuf {
+    common::data(relative)
 }
 
 #[test]
 fn run_urdf_solves_a_motionbenchmaker_problem() {
-    let (Some(urdf), Some(srdf), Some(scene), Some(request)) = (
+    let (urdf, srdf, scene, request) = (
         mbm("robots/panda/panda.urdf"),
         mbm("robots/panda/panda.srdf"),
         mbm("mbm/panda/table_pick_panda/scene0001.yaml"),
         mbm("mbm/panda/table_pick_panda/request0001.yaml"),
-    ) else {
-        return;
-    };
+    );
     let out = common::scratch("arm").join("panda.json");
     let o = pathmodes(&[
         "run",
@@ -320,9 +318,7 @@ fn run_urdf_rejects_bad_moveit_inputs_with_exit_code_3() {
 
 #[test]
 fn bench_mbm_writes_the_json_contract() {
-    let (Some(robot), Some(problems)) = (mbm("robots/ur5"), mbm("mbm/ur5")) else {
-        return;
-    };
+    let (robot, problems) = (mbm("robots/ur5"), mbm("mbm/ur5"));
     // Two scenarios, one problem each: copy nothing, point at a folder of links.
     let dir = common::scratch("bench-mbm");
     let subset = dir.join("problems");

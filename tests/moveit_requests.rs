@@ -1,4 +1,4 @@
-//! Every MotionBenchMaker request in ../shared/data parses: a start joint state and a goal
+//! Every MotionBenchMaker request in benches/mbm parses: a start joint state and a goal
 //! of joint constraints over the planning group it names.
 
 mod common;
@@ -7,9 +7,7 @@ use pathmodes::io::load_moveit_request;
 
 #[test]
 fn every_motionbenchmaker_request_parses() {
-    let Some(mbm) = common::shared("mbm") else {
-        return;
-    };
+    let mbm = common::data("mbm");
     let mut count = 0;
     for robot in ["panda", "ur5"] {
         for scenario in std::fs::read_dir(mbm.join(robot)).unwrap() {

@@ -1,13 +1,13 @@
 //! A rigid-body problem file whose world is a MoveIt planning scene
-//! (`[world] moveit_scene = ...`), read from the MotionBenchMaker data in ../shared/data.
+//! (`[world] moveit_scene = ...`), read from the MotionBenchMaker data in benches/mbm.
 
 mod common;
 
 use pathmodes::io::{AnyProblem, parse_problem};
 use std::path::PathBuf;
 
-fn scene() -> Option<PathBuf> {
-    common::shared("mbm/panda/box_panda/scene0001.yaml")
+fn scene() -> PathBuf {
+    common::data("mbm/panda/box_panda/scene0001.yaml")
 }
 
 /// An se3 problem (a small ball robot) whose world is the MoveIt scene `scene`.
@@ -32,7 +32,7 @@ goal = [-1.9, -1.9, 2.4, 0.0, 0.0, 0.0, 1.0]
 
 #[test]
 fn a_problem_file_takes_its_obstacles_from_a_moveit_scene() {
-    let Some(scene) = scene() else { return };
+    let scene = scene();
     let text = problem_text(&scene.display().to_string());
     let loaded = parse_problem(&text, "inline.toml".as_ref()).unwrap_or_else(|e| panic!("{e}"));
     let AnyProblem::Se3(p) = loaded.problem else {

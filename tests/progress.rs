@@ -10,18 +10,16 @@ use std::process::Command;
 const BAR: &str = "failures toward M";
 
 /// `pathmodes ARGS` with stdout and stderr on a pseudo-terminal; what it printed there.
-fn on_a_terminal(args: &str) -> Option<String> {
+/// Without `script` the test fails, naming it.
+fn on_a_terminal(args: &str) -> String {
     let has_script = Command::new("script")
         .arg("--version")
         .output()
         .is_ok_and(|o| o.status.success());
-    if !has_script {
-        if std::env::var("CI").as_deref() == Ok("true") {
-            panic!("`script` (util-linux) is missing, and CI=true");
-        }
-        eprintln!("SKIPPED: `script` (util-linux) is missing");
-        return None;
-    }
+    assert!(
+        has_script,
+        "`script` (util-linux) is missing: this test needs it for a pseudo-terminal"
+    );
     let command = format!("{} {args}", env!("CARGO_BIN_EXE_pathmodes"));
     let o = Command::new("script")
         .args(["-qec", &command, "/dev/null"])
@@ -29,14 +27,12 @@ fn on_a_terminal(args: &str) -> Option<String> {
         .output()
         .expect("script runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    Some(String::from_utf8_lossy(&o.stdout).into_owned())
+    String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
 #[test]
 fn a_terminal_shows_the_bar_and_quiet_hides_it() {
-    let Some(shown) = on_a_terminal("run worlds/plane-maze.toml") else {
-        return;
-    };
+    let shown = on_a_terminal("run worlds/plane-maze.toml");
     assert!(shown.contains(BAR), "{shown}");
     assert!(shown.contains("vertices"), "{shown}");
     assert!(shown.contains("modes ("), "{shown}");
@@ -44,9 +40,7 @@ fn a_terminal_shows_the_bar_and_quiet_hides_it() {
         shown.contains("plane-maze: 2 modes"),
         "the results follow: {shown}"
     );
-    let Some(quiet) = on_a_terminal("run worlds/plane-maze.toml --quiet") else {
-        return;
-    };
+    let quiet = on_a_terminal("run worlds/plane-maze.toml --quiet");
     assert!(!quiet.contains(BAR), "{quiet}");
     assert!(quiet.contains("plane-maze: 2 modes"), "{quiet}");
 }

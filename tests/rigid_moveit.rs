@@ -1,4 +1,4 @@
-//! Import of MoveIt planning scenes: the MotionBenchMaker scenes of ../shared/data, and
+//! Import of MoveIt planning scenes: the MotionBenchMaker scenes in benches/mbm, and
 //! the error cases.
 
 mod common;
@@ -8,9 +8,9 @@ use pathmodes::collision::{ShapeSpec, World};
 use pathmodes::io::{load_moveit_scene, parse_moveit_scene};
 use std::path::{Path, PathBuf};
 
-/// The MotionBenchMaker folder, or `None` (with a message) when it is missing outside CI.
-fn mbm() -> Option<PathBuf> {
-    common::shared("mbm")
+/// The MotionBenchMaker folder (benches/mbm).
+fn mbm() -> PathBuf {
+    common::data("mbm")
 }
 
 fn close(a: f64, b: f64) -> bool {
@@ -19,7 +19,7 @@ fn close(a: f64, b: f64) -> bool {
 
 #[test]
 fn every_motionbenchmaker_scene_imports_and_builds() {
-    let Some(root) = mbm() else { return };
+    let root = mbm();
     let mut scenes = 0;
     for robot in std::fs::read_dir(&root).unwrap() {
         for scenario in std::fs::read_dir(robot.unwrap().path()).unwrap() {
@@ -53,7 +53,7 @@ fn every_motionbenchmaker_scene_imports_and_builds() {
 
 #[test]
 fn primitive_poses_and_dimensions_follow_moveit() {
-    let Some(root) = mbm() else { return };
+    let root = mbm();
     // Object poses absent: primitive poses are in the planning frame.
     let scene = load_moveit_scene(&root.join("panda/box_panda/scene0001.yaml")).unwrap();
     let names: Vec<_> = scene

@@ -1,9 +1,9 @@
 //! Shape and pose specs as read from problem files, mesh files (OBJ, STL, DAE) as convex
-//! hulls and triangle meshes, and the real robot meshes of ../shared/data.
+//! hulls and triangle meshes, and the real robot meshes of robots/panda and robots/ur5.
 
 mod common;
 
-use common::{CUBE, CUBE_FACES, scratch, shared};
+use common::{CUBE, CUBE_FACES, data, scratch};
 use pathmodes::Error;
 use pathmodes::collision::{Body, PlacedShape, PoseSpec, ShapeSpec, World};
 use serde::{Deserialize, Serialize};
@@ -291,9 +291,7 @@ fn mesh_files_become_hulls_and_triangle_meshes() {
 
 #[test]
 fn real_robot_meshes_load() {
-    let Some(robots) = shared("robots") else {
-        return;
-    };
+    let robots = data("robots");
     for (file, convex) in [
         ("panda/meshes/collision/link0.obj", true),
         ("panda/meshes/collision/link6.obj", true),

@@ -1,10 +1,10 @@
-//! Hand-made colliding configurations of the shared Panda and UR5 are reported colliding,
+//! Hand-made colliding configurations of the repository's Panda and UR5 are reported colliding,
 //! naming the links (self-collision) or the link and the obstacle (world), with every
 //! collision model.
 
 mod common;
 
-use common::arm::{mbm_problems, scene_world, shared_robot, start_state};
+use common::arm::{mbm_problems, scene_world, test_robot, start_state};
 use pathmodes::collision::{PlacedShape, PoseSpec, ShapeSpec, World};
 use pathmodes::prelude::*;
 use pathmodes::robot::{CollisionModel, Contact, forward_kinematics};
@@ -19,33 +19,31 @@ const MODELS: [CollisionModel; 4] = [
 ];
 
 /// The self-contact of `robot` at `q` with `model`, in words.
-fn self_report(name: &str, model: CollisionModel, q: &[f64]) -> Option<String> {
-    let robot = shared_robot(name)?;
+fn self_report(name: &str, model: CollisionModel, q: &[f64]) -> String {
+    let robot = test_robot(name);
     let collider = robot.collider(model);
     let poses = forward_kinematics(&robot.robot, q);
     let contact = collider.self_contact(&poses, &mut Default::default());
-    Some(contact.map_or("free".into(), |c| collider.describe(c, &World::empty())))
+    contact.map_or("free".into(), |c| collider.describe(c, &World::empty()))
 }
 
 #[test]
 fn panda_folded_onto_itself_collides_naming_the_links() {
     for model in MODELS {
         // Elbow folded shut: the flange comes down onto the shoulder.
-        let Some(r) = self_report("panda", model, &[0.0, 0.0, 0.0, -3.0, 0.0, 0.0, 0.0]) else {
-            return;
-        };
+        let r = self_report("panda", model, &[0.0, 0.0, 0.0, -3.0, 0.0, 0.0, 0.0]);
         assert_eq!(
             r, "panda_link1 with panda_link7 (self-collision)",
             "{model:?}"
         );
         // Leaning forward and folded: the forearm lies on the base.
-        let r = self_report("panda", model, &[0.0, 1.5, 0.0, -3.0, 0.0, 3.0, 0.0]).unwrap();
+        let r = self_report("panda", model, &[0.0, 1.5, 0.0, -3.0, 0.0, 3.0, 0.0]);
         assert_eq!(
             r, "panda_link0 with panda_link5 (self-collision)",
             "{model:?}"
         );
         // Leaning back and folded: the hand reaches the shoulder.
-        let r = self_report("panda", model, &[0.0, -1.8, 0.0, -3.0, 0.0, 0.5, 0.0]).unwrap();
+        let r = self_report("panda", model, &[0.0, -1.8, 0.0, -3.0, 0.0, 0.5, 0.0]);
         assert_eq!(
             r, "panda_link1 with panda_hand (self-collision)",
             "{model:?}"
@@ -56,7 +54,7 @@ fn panda_folded_onto_itself_collides_naming_the_links() {
             model,
             &[0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785],
         );
-        assert_eq!(r.unwrap(), "free", "{model:?}");
+        assert_eq!(r, "free", "{model:?}");
     }
 }
 
@@ -64,14 +62,12 @@ fn panda_folded_onto_itself_collides_naming_the_links() {
 fn ur5_folded_onto_itself_collides_naming_the_links() {
     for model in MODELS {
         // Upper arm up, elbow folded shut: the forearm comes down onto the shoulder.
-        let Some(r) = self_report("ur5", model, &[0.0, -1.57, 3.0, 0.0, 0.0, 0.0]) else {
-            return;
-        };
+        let r = self_report("ur5", model, &[0.0, -1.57, 3.0, 0.0, 0.0, 0.0]);
         assert_eq!(
             r, "shoulder_link with forearm_link (self-collision)",
             "{model:?}"
         );
-        let r = self_report("ur5", model, &[0.0, -1.57, 0.0, -1.57, 0.0, 0.0]).unwrap();
+        let r = self_report("ur5", model, &[0.0, -1.57, 0.0, -1.57, 0.0, 0.0]);
         assert_eq!(r, "free", "{model:?}");
     }
 }
@@ -91,9 +87,7 @@ fn plate(name: &str, z: f64) -> PlacedShape {
 
 #[test]
 fn panda_through_a_plate_collides_naming_link_and_box() {
-    let Some(robot) = shared_robot("panda") else {
-        return;
-    };
+    let robot = test_robot("panda");
     let upright = vec![0.0, 0.0, 0.0, -0.1, 0.0, 1.571, 0.0];
     for model in MODELS {
         let collider = Arc::new(robot.collider(model));
@@ -124,12 +118,8 @@ fn panda_through_a_plate_collides_naming_link_and_box() {
 /// collision with one of the shelf's boxes, naming the link and the box.
 #[test]
 fn panda_reaching_round_hits_the_bookshelf_naming_the_shelf() {
-    let Some(robot) = shared_robot("panda") else {
-        return;
-    };
-    let Some(problems) = mbm_problems("panda") else {
-        return;
-    };
+    let robot = test_robot("panda");
+    let problems = mbm_problems("panda");
     let collider = Arc::new(robot.collider(CollisionModel::default()));
     let mut checked = 0;
     for (_, scene, request) in problems

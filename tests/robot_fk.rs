@@ -1,5 +1,5 @@
 //! Forward kinematics agrees with yourdfpy (an independent Python implementation) on the
-//! shared Panda and UR5: every link pose at 100 random configurations, position within
+//! repository's Panda and UR5: every link pose at 100 random configurations, position within
 //! 1e-6 m and rotation within 1e-6 rad.
 
 mod common;
@@ -13,9 +13,9 @@ use std::process::{Command, Stdio};
 const CONFIGURATIONS: usize = 100;
 
 /// The largest position and rotation errors over every link of every configuration.
-fn compare_with_yourdfpy(name: &str) -> Option<(f64, f64)> {
-    let python = common::python_with(&["yourdfpy", "numpy"])?;
-    let urdf = common::shared(&format!("robots/{name}/{name}.urdf"))?;
+fn compare_with_yourdfpy(name: &str) -> (f64, f64) {
+    let python = common::python_with(&["yourdfpy", "numpy"]);
+    let urdf = common::data(&format!("robots/{name}/{name}.urdf"));
     let robot = Robot::from_urdf_file(&urdf).unwrap();
     let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(4);
     let configurations: Vec<Vec<f64>> = (0..CONFIGURATIONS)
@@ -89,21 +89,17 @@ fn compare_with_yourdfpy(name: &str) -> Option<(f64, f64)> {
         }
     }
     eprintln!("{name}: max position error {position:e} m, max rotation error {rotation:e} rad");
-    Some((position, rotation))
+    (position, rotation)
 }
 
 #[test]
 fn panda_forward_kinematics_matches_yourdfpy() {
-    let Some((p, r)) = compare_with_yourdfpy("panda") else {
-        return;
-    };
+    let (p, r) = compare_with_yourdfpy("panda");
     assert!(p <= 1e-6 && r <= 1e-6, "position {p}, rotation {r}");
 }
 
 #[test]
 fn ur5_forward_kinematics_matches_yourdfpy() {
-    let Some((p, r)) = compare_with_yourdfpy("ur5") else {
-        return;
-    };
+    let (p, r) = compare_with_yourdfpy("ur5");
     assert!(p <= 1e-6 && r <= 1e-6, "position {p}, rotation {r}");
 }

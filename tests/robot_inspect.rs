@@ -114,9 +114,7 @@ fn inspect_rejects_a_wrong_number_of_values() {
 
 #[test]
 fn inspect_panda_at_the_ready_pose() {
-    let Some(urdf) = common::shared("robots/panda/panda.urdf") else {
-        return;
-    };
+    let urdf = common::data("robots/panda/panda.urdf");
     let urdf = urdf.to_string_lossy().into_owned();
     let o = pathmodes(&[
         "inspect",

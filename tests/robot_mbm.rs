@@ -1,21 +1,17 @@
-//! The shared Panda and UR5 among the MotionBenchMaker scenes: every start state is free,
+//! The repository's Panda and UR5 among the MotionBenchMaker scenes: every start state is free,
 //! and hand-made colliding configurations are caught, naming the links.
 
 mod common;
 
-use common::arm::{mbm_problems, scene_world, shared_robot, start_state};
+use common::arm::{mbm_problems, scene_world, test_robot, start_state};
 use pathmodes::io::{ArmRobot, RobotFiles};
 use pathmodes::prelude::*;
 use pathmodes::robot::CollisionModel;
 use std::sync::Arc;
 
 fn all_start_states_free(name: &str, model: CollisionModel) -> (usize, Vec<String>) {
-    let Some(robot) = shared_robot(name) else {
-        return (0, Vec::new());
-    };
-    let Some(problems) = mbm_problems(name) else {
-        return (0, Vec::new());
-    };
+    let robot = test_robot(name);
+    let problems = mbm_problems(name);
     let collider = Arc::new(robot.collider(model));
     let mut bad = Vec::new();
     for (scenario, scene, request) in &problems {
@@ -65,12 +61,10 @@ fn every_ur5_start_state_is_free_with_exact_meshes() {
 fn every_ur5_start_and_goal_is_free_with_convex_parts() {
     let (n, bad) = all_start_states_free("ur5", CollisionModel::ConvexParts);
     assert!(bad.is_empty(), "{} of {n}:\n{}", bad.len(), bad.join("\n"));
-    let Some(dir) = common::shared("robots/ur5") else {
-        return;
-    };
+    let dir = common::data("robots/ur5");
     let files = RobotFiles::find_in(&dir).unwrap();
     let robot = ArmRobot::load(&files, None).unwrap();
-    let problems = mbm_problems("ur5").unwrap();
+    let problems = mbm_problems("ur5");
     let bad: Vec<String> = problems
         .iter()
         .filter_map(|(scenario, scene, request)| {
@@ -105,9 +99,6 @@ fn every_panda_start_state_is_free_with_exact_meshes() {
 #[test]
 fn ur5_hulls_are_conservative_in_table_under_pick() {
     let (n, bad) = all_start_states_free("ur5", CollisionModel::Meshes { exact: false });
-    if n == 0 {
-        return;
-    }
     assert!(
         !bad.is_empty() && bad.len() < n / 10,
         "{} of {n}",

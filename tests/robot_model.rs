@@ -1,5 +1,5 @@
 //! The kinematic tree: errors of malformed URDFs, mimic and prismatic joints, mesh path
-//! resolution, SRDF groups of the shared robots, and the Arm space's metric.
+//! resolution, SRDF groups of the Panda and the UR5, and the Arm space's metric.
 
 mod common;
 
@@ -167,14 +167,12 @@ fn package_and_relative_mesh_paths_resolve_against_the_robot_folder() {
 }
 
 #[test]
-fn srdf_groups_of_the_shared_robots() {
+fn srdf_groups_of_the_panda_and_the_ur5() {
     for (name, group, joints, tip, pairs) in [
         ("panda", "panda_arm", 7, "panda_link8", 34),
         ("ur5", "manipulator", 6, "ee_link", 88),
     ] {
-        let Some(dir) = common::shared(&format!("robots/{name}")) else {
-            return;
-        };
+        let dir = common::data(&format!("robots/{name}"));
         let robot = Robot::from_urdf_file(&dir.join(format!("{name}.urdf"))).unwrap();
         let srdf = Srdf::from_file(&dir.join(format!("{name}.srdf"))).unwrap();
         assert_eq!(srdf.disabled_collisions.len(), pairs);
@@ -257,11 +255,9 @@ proptest! {
 }
 
 #[test]
-fn shared_arm_spaces_pass_the_sanity_checks() {
+fn panda_and_ur5_arm_spaces_pass_the_sanity_checks() {
     for name in ["panda", "ur5"] {
-        let Some(robot) = common::arm::shared_robot(name) else {
-            return;
-        };
+        let robot = common::arm::test_robot(name);
         let arm = Arm::new(robot.robot.clone(), robot.group.clone()).unwrap();
         sanity::check_space(&arm, 3, 200).unwrap();
     }

@@ -1,7 +1,6 @@
 """An arm problem from MoveIt files gives the modes of `pathmodes run --urdf ...`."""
 
 import json
-import os
 
 import pytest
 
@@ -9,16 +8,13 @@ import pathmodes
 from conftest import ROOT
 from test_same_as_cli import assert_same_result
 
-SHARED = ROOT.parent / "shared" / "data"
-PANDA = SHARED / "robots" / "panda"
-PROBLEM = SHARED / "mbm" / "panda" / "table_pick_panda"
+PANDA = ROOT / "robots" / "panda"
+PROBLEM = ROOT / "benches" / "mbm" / "panda" / "table_pick_panda"
 
 
 def panda_files():
     if not PANDA.exists():
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"{SHARED} is missing, and CI=true: the shared data must be there")
-        pytest.skip(f"{SHARED} is missing (set CI=true to make this fail)")
+        pytest.fail(f"{PANDA} is missing: the repository's robots (NOTICE.md) must be there")
     urdf = next(p for p in PANDA.glob("*.urdf") if not p.name.endswith("_spherized.urdf"))
     srdf = next(PANDA.glob("*.srdf"))
     return urdf, srdf

@@ -1,4 +1,4 @@
-//! Loading the shared Panda and UR5 and MotionBenchMaker start states for the arm tests.
+//! Loading the repository's Panda and UR5 and MotionBenchMaker start states for the arm tests.
 #![allow(dead_code)]
 
 use pathmodes::collision::World;
@@ -9,17 +9,17 @@ use pathmodes::validity::ArmValidity;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// A shared robot: its folder, URDF, SRDF and planning group.
-pub struct SharedRobot {
+/// A robot of `robots/`: its folder, URDF, SRDF and planning group.
+pub struct TestRobot {
     pub dir: PathBuf,
     pub robot: Arc<Robot>,
     pub srdf: Srdf,
     pub group: ArmGroup,
 }
 
-/// `panda` (group `panda_arm`) or `ur5` (group `manipulator`) from ../shared/data/robots.
-pub fn shared_robot(name: &str) -> Option<SharedRobot> {
-    let dir = super::shared(&format!("robots/{name}"))?;
+/// `panda` (group `panda_arm`) or `ur5` (group `manipulator`) from `robots/`.
+pub fn test_robot(name: &str) -> TestRobot {
+    let dir = super::data(&format!("robots/{name}"));
     let robot = Arc::new(Robot::from_urdf_file(&dir.join(format!("{name}.urdf"))).unwrap());
     let srdf = Srdf::from_file(&dir.join(format!("{name}.srdf"))).unwrap();
     let group_name = if name == "panda" {
@@ -28,15 +28,15 @@ pub fn shared_robot(name: &str) -> Option<SharedRobot> {
         "manipulator"
     };
     let group = ArmGroup::from_srdf(&robot, &srdf, group_name).unwrap();
-    Some(SharedRobot {
+    TestRobot {
         dir,
         robot,
         srdf,
         group,
-    })
+    }
 }
 
-impl SharedRobot {
+impl TestRobot {
     /// The collider of `model` (spheres from `<name>_spherized.urdf`).
     pub fn collider(&self, model: CollisionModel) -> RobotCollider {
         match model {
@@ -107,8 +107,8 @@ pub fn scene_world(scene: &Path) -> World {
 }
 
 /// Every `(scene, request)` pair of the robot's MotionBenchMaker problems, sorted.
-pub fn mbm_problems(robot: &str) -> Option<Vec<(String, PathBuf, PathBuf)>> {
-    let root = super::shared(&format!("mbm/{robot}"))?;
+pub fn mbm_problems(robot: &str) -> Vec<(String, PathBuf, PathBuf)> {
+    let root = super::data(&format!("mbm/{robot}"));
     let mut out = Vec::new();
     let mut scenarios: Vec<PathBuf> = std::fs::read_dir(&root)
         .unwrap()
@@ -125,5 +125,5 @@ pub fn mbm_problems(robot: &str) -> Option<Vec<(String, PathBuf, PathBuf)>> {
             }
         }
     }
-    Some(out)
+    out
 }

@@ -21,24 +21,20 @@ pub fn world_files() -> Vec<PathBuf> {
     files
 }
 
-/// A file or folder of the third-party data in ../shared/data, or `None` (with a message)
-/// when it is missing outside CI; with `CI=true` a missing file fails the test.
-pub fn shared(relative: &str) -> Option<PathBuf> {
-    let path = root().join("../shared/data").join(relative);
-    if path.exists() {
-        return Some(path);
-    }
-    if std::env::var("CI").as_deref() == Ok("true") {
-        panic!(
-            "{} is missing, and CI=true: the shared data must be there",
-            path.display()
-        );
-    }
-    eprintln!(
-        "SKIPPED: {} is missing (set CI=true to make this fail)",
+/// A file or folder of the third-party data in the repository: `robots/...` (the Panda
+/// and the UR5) or `mbm/...` (the MotionBenchMaker problems, in `benches/mbm`). A missing
+/// one fails the test, naming it: the data is part of every clone (see NOTICE.md).
+pub fn data(relative: &str) -> PathBuf {
+    let path = match relative.strip_prefix("mbm") {
+        Some(rest) => root().join("benches/mbm").join(rest.trim_start_matches('/')),
+        None => root().join(relative),
+    };
+    assert!(
+        path.exists(),
+        "{} is missing: the repository's third-party data (NOTICE.md) must be there",
         path.display()
     );
-    None
+    path
 }
 
 /// A scratch directory for generated files, unique to this test process.
@@ -76,29 +72,52 @@ pub const CUBE_FACES: [[usize; 3]; 12] = [
 ];
 
 /// A Python interpreter that can import every module in `modules`, for the tests that
-/// check our output with independent Python readers. It is `$PATHMODES_PYTHON`, or else
-/// the virtual environment `target/py` that `.ci/python-env` makes. `None` (with a message)
-/// when there is none outside CI; with `CI=true` a missing interpreter or module fails the
-/// test.
-pub fn python_with(modules: &[&str]) -> Option<PathBuf> {
-    let python = std::env::var_os("PATHMODES_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target/py/bin/python"));
+/// check our output with independent Python readers. It is `$PATHMODES_PYTHON` when set;
+/// otherwise the virtual environment `target/py`, which the first test that asks for it
+/// makes or updates by running `.ci/python-env` (once per process, and under a file lock
+/// so that test binaries run side by side do not install at the same time). A missing
+/// interpreter or module fails the test, naming what is missing.
+pub fn python_with(modules: &[&str]) -> PathBuf {
+    let python = match std::env::var_os("PATHMODES_PYTHON") {
+        Some(p) => PathBuf::from(p),
+        None => provisioned_python().clone(),
+    };
     let imports = format!("import {}", modules.join(", "));
-    let ok = std::process::Command::new(&python)
+    let o = std::process::Command::new(&python)
         .args(["-c", &imports])
         .output()
-        .is_ok_and(|o| o.status.success());
-    if ok {
-        return Some(python);
-    }
-    let why = format!(
-        "{} cannot `{imports}` (run .ci/python-env, or set PATHMODES_PYTHON)",
-        python.display()
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", python.display()));
+    assert!(
+        o.status.success(),
+        "{} cannot `{imports}` (add the package to .ci/requirements.txt, or point \
+         PATHMODES_PYTHON at an interpreter that has it):\n{}",
+        python.display(),
+        String::from_utf8_lossy(&o.stderr)
     );
-    if std::env::var("CI").as_deref() == Ok("true") {
-        panic!("{why}, and CI=true: the interoperability tests must run");
-    }
-    eprintln!("SKIPPED: {why}");
-    None
+    python
+}
+
+/// `target/py/bin/python`, after `.ci/python-env` has made it current (see [`python_with`]).
+fn provisioned_python() -> &'static PathBuf {
+    static PYTHON: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    PYTHON.get_or_init(|| {
+        let target = root().join("target");
+        std::fs::create_dir_all(&target).expect("create target/");
+        // Another test binary may be installing: wait for it, then find it done.
+        let lock = std::fs::File::create(target.join(".python-env.lock"))
+            .expect("create target/.python-env.lock");
+        lock.lock().expect("lock target/.python-env.lock");
+        let script = root().join(".ci/python-env");
+        let o = std::process::Command::new(&script)
+            .output()
+            .unwrap_or_else(|e| panic!("cannot run {}: {e}", script.display()));
+        assert!(
+            o.status.success(),
+            "{} failed (it needs python3 with venv and pip, and the network to reach PyPI):\n{}{}",
+            script.display(),
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        );
+        root().join("target/py/bin/python")
+    })
 }

@@ -1,6 +1,7 @@
 //! Command-line arguments (clap derive).
 
 use clap::{Parser, Subcommand};
+use pathmodes::io::mcap::McapProfile;
 use std::path::PathBuf;
 
 /// Find all the locally optimal, topologically distinct paths (modes) from a start to a
@@ -63,6 +64,11 @@ pub struct RunArgs {
     /// Write the result as MCAP to this file (channels: see the README's "MCAP export").
     #[arg(long)]
     pub mcap: Option<PathBuf>,
+    /// MCAP profile: `default` (JSON channels with JSON schemas, for Foxglove and
+    /// `compress`) or `ros2` (CDR messages with `ros2msg` schemas: JointTrajectory, Path,
+    /// MarkerArray, DisplayTrajectory; see the README's "ROS 2 MCAP").
+    #[arg(long, value_enum, default_value_t = McapProfile::Default, requires = "mcap")]
+    pub mcap_profile: McapProfile,
     /// Draw the result as SVG to this file.
     #[arg(long)]
     pub svg: Option<PathBuf>,
@@ -102,6 +108,11 @@ pub struct ExportArgs {
     /// The MCAP file to write.
     #[arg(long)]
     pub mcap: PathBuf,
+    /// MCAP profile: `default` (JSON channels with JSON schemas, for Foxglove and
+    /// `compress`) or `ros2` (CDR messages with `ros2msg` schemas: JointTrajectory, Path,
+    /// MarkerArray, DisplayTrajectory; see the README's "ROS 2 MCAP").
+    #[arg(long, value_enum, default_value_t = McapProfile::Default)]
+    pub mcap_profile: McapProfile,
 }
 
 /// `pathmodes compress`.
@@ -119,6 +130,11 @@ pub struct CompressArgs {
     /// Write the modes as MCAP.
     #[arg(long)]
     pub mcap: Option<PathBuf>,
+    /// MCAP profile: `default` (JSON channels with JSON schemas, for Foxglove and
+    /// `compress`) or `ros2` (CDR messages with `ros2msg` schemas: JointTrajectory, Path,
+    /// MarkerArray, DisplayTrajectory; see the README's "ROS 2 MCAP").
+    #[arg(long, value_enum, default_value_t = McapProfile::Default, requires = "mcap")]
+    pub mcap_profile: McapProfile,
 }
 
 /// `pathmodes verify`.

@@ -1,7 +1,12 @@
-//! MCAP export and import: the result's channels, their JSON schemas, the Foxglove scene.
+//! MCAP export and import: the result's channels, their JSON schemas, the Foxglove scene;
+//! and the `ros2` profile (CDR messages with ROS 2 Humble's `ros2msg` schemas).
 
+mod cdr;
 mod foxglove;
 mod reader;
+pub mod ros2;
+mod ros2_markers;
+mod ros2_schemas;
 mod scene_drawing;
 mod scene_obstacles;
 mod schemas;
@@ -15,4 +20,6 @@ pub use schemas::{
     SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, joint_state_schema,
     joint_states_topic, mode_schema, problem_schema,
 };
-pub use writer::{VERSION, to_mcap_bytes, write_mcap};
+pub use cdr::CdrWriter;
+pub use ros2_schemas::{DISPLAY_TRAJECTORY, JOINT_TRAJECTORY, MARKER_ARRAY, PATH, ros2_schema};
+pub use writer::{McapProfile, VERSION, to_mcap_bytes, write_mcap, write_mcap_profile};

@@ -50,7 +50,7 @@ pub(super) fn meta(key: &str, value: impl ToString) -> KeyValue {
 }
 
 /// A size that keeps markers visible whatever the scale of the problem.
-fn marker_size(set: &ModeSet) -> f64 {
+pub(super) fn marker_size(set: &ModeSet) -> f64 {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     for p in set.modes.iter().flat_map(|m| &m.points) {
         for k in 0..3 {

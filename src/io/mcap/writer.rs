@@ -22,6 +22,46 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// Joint-state timestamps: one second per unit of distance travelled (radian or metre).
 const NANOS_PER_UNIT: f64 = 1e9;
 
+/// The kind of MCAP file to write.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum McapProfile {
+    /// JSON messages with JSON schemas (Foxglove; read back by `compress`): see
+    /// [`write_mcap`].
+    #[default]
+    Default,
+    /// ROS 2 messages (CDR with `ros2msg` schemas, ROS 2 Humble's definitions): see
+    /// [`super::ros2`].
+    Ros2,
+}
+
+/// Write `set` to `path` as an MCAP file of `profile`, atomically.
+///
+/// ```
+/// use pathmodes::io::mcap::{McapProfile, write_mcap_profile};
+/// let set: pathmodes::ModeSet = serde_json::from_str(r#"{"problem": "p", "space": "plane",
+///   "seed": 1, "termination": "converged", "converged": true, "time_s": 0.1,
+///   "roadmap": {"vertices": 2, "edges": 1}, "iterations": 3,
+///   "modes": [{"cost": 1.0, "converged": true, "iterations": 11,
+///              "states": [[0.0, 0.0], [1.0, 0.0]],
+///              "points": [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]}]}"#).unwrap();
+/// let file = std::env::temp_dir().join(format!("doc-ros2-{}.mcap", std::process::id()));
+/// write_mcap_profile(&set, &file, McapProfile::Ros2).unwrap();
+/// let bytes = std::fs::read(&file).unwrap();
+/// assert!(bytes.windows(4).any(|w| w == b"ros2"));
+/// # std::fs::remove_file(&file).unwrap();
+/// ```
+pub fn write_mcap_profile(set: &ModeSet, path: &Path, profile: McapProfile) -> Result<()> {
+    let bytes = match profile {
+        McapProfile::Default => mcap_bytes(set),
+        McapProfile::Ros2 => super::ros2::ros2_mcap_bytes(set),
+    }
+    .map_err(|message| Error::Mcap {
+        path: path.to_path_buf(),
+        message,
+    })?;
+    write_atomic(path, &bytes)
+}
+
 /// Write `set` to `path` as MCAP, atomically (temporary file in the same folder, then
 /// rename).
 ///

@@ -3,7 +3,7 @@
 use super::report::print_mode_table;
 use crate::cli::CompressArgs;
 use anyhow::Context;
-use pathmodes::io::mcap::write_mcap;
+use pathmodes::io::mcap::write_mcap_profile;
 use pathmodes::io::{load_problem, read_path_database, write_atomic};
 use pathmodes::modes::{CompressOptions, compress as compress_paths};
 use pathmodes::optimize::Simplifier;
@@ -43,7 +43,7 @@ pub fn compress(args: CompressArgs) -> anyhow::Result<()> {
         write_atomic(out, text.as_bytes())?;
     }
     if let Some(out) = &args.mcap {
-        write_mcap(&set, out)?;
+        write_mcap_profile(&set, out, args.mcap_profile)?;
     }
     Ok(())
 }

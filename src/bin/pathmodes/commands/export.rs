@@ -1,12 +1,12 @@
 //! `pathmodes export RESULT.json --mcap OUT`.
 
 use crate::cli::ExportArgs;
-use pathmodes::io::mcap::write_mcap;
+use pathmodes::io::mcap::write_mcap_profile;
 
 /// `pathmodes export`.
 pub fn export(args: ExportArgs) -> anyhow::Result<()> {
     let set = super::result_file::read_result(&args.result)?;
-    write_mcap(&set, &args.mcap)?;
+    write_mcap_profile(&set, &args.mcap, args.mcap_profile)?;
     println!(
         "{}: {} modes written to {}",
         set.problem,

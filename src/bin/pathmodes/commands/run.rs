@@ -5,7 +5,7 @@ use crate::cli::RunArgs;
 use crate::interrupt;
 use crate::progress::Bars;
 use anyhow::Context;
-use pathmodes::io::mcap::write_mcap;
+use pathmodes::io::mcap::{McapProfile, write_mcap_profile};
 use pathmodes::io::{AnyProblem, load_problem, parse_problem, write_atomic};
 use pathmodes::io::{ArmRobot, LoadedProblem, RobotFiles};
 use pathmodes::{Estimator, ModeSet, Termination, with_problem};
@@ -17,8 +17,20 @@ const DEMO: &str = include_str!("../../../../worlds/sphere.toml");
 
 /// `pathmodes run`.
 pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
+    let loaded = load(&args)?;
+    let (set, max_failures) = run_loaded(loaded, &args, quiet)?;
+    outcome(&set, max_failures, args.json.as_deref())
+}
+
+/// The pipeline of `run` on a loaded problem (the demo runs it too): overrides from the
+/// command line, the estimator, class labels, the table, and the files asked for. Returns
+/// the result and the problem's M for [`outcome`].
+fn run_loaded(
+    mut loaded: LoadedProblem,
+    args: &RunArgs,
+    quiet: bool,
+) -> anyhow::Result<(ModeSet, u64)> {
     let interrupt = interrupt::install();
-    let mut loaded = load(&args)?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
     }
@@ -46,13 +58,9 @@ pub fn run(args: RunArgs, quiet: bool) -> anyhow::Result<()> {
     }
     super::render::write_pictures(&set, args.svg.as_deref(), args.png.as_deref())?;
     if let Some(out) = &args.mcap {
-        write_mcap(&set, out)?;
+        write_mcap_profile(&set, out, args.mcap_profile)?;
     }
-    outcome(
-        &set,
-        loaded.problem.params().max_failures,
-        args.json.as_deref(),
-    )
+    Ok((set, loaded.problem.params().max_failures))
 }
 
 /// Run the estimator on any problem, stopping when `interrupt` is raised, with progress
@@ -114,16 +122,36 @@ fn load(args: &RunArgs) -> anyhow::Result<LoadedProblem> {
     }
 }
 
-/// `pathmodes` with no arguments.
+/// The picture the demo writes in the current folder.
+pub const DEMO_PICTURE: &str = "pathmodes-demo.png";
+
+/// `pathmodes` with no arguments: `run worlds/sphere.toml --png pathmodes-demo.png` on the
+/// built-in copy of the punctured sphere (the same pipeline as `run`, class labels
+/// included).
 pub fn demo(quiet: bool) -> anyhow::Result<()> {
-    let interrupt = interrupt::install();
     println!("pathmodes demo: the punctured sphere of Orthey et al. (worlds/sphere.toml)");
     println!("run `pathmodes --help` for the commands\n");
     let loaded = parse_problem(DEMO, "worlds/sphere.toml".as_ref())?;
-    let bars = Bars::new(quiet);
-    bars.start(loaded.problem.name());
-    let set = estimate(&loaded.problem, &interrupt, &bars);
-    bars.finish();
-    print_mode_table(&set);
-    outcome(&set, loaded.problem.params().max_failures, None)
+    let args = RunArgs {
+        file: None,
+        seed: None,
+        time_limit: None,
+        max_cost_ratio: None,
+        json: None,
+        mcap: None,
+        mcap_profile: McapProfile::default(),
+        svg: None,
+        png: Some(DEMO_PICTURE.into()),
+        threads: None,
+        urdf: None,
+        srdf: None,
+        scene: None,
+        request: None,
+        group: None,
+        model: None,
+    };
+    let (set, max_failures) = run_loaded(loaded, &args, quiet)?;
+    // Also after an interrupted run: the picture holds the modes found so far.
+    println!("\npicture of the modes written to {DEMO_PICTURE} (in the current folder)");
+    outcome(&set, max_failures, None)
 }
