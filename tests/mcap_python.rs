@@ -238,7 +238,11 @@ fn assert_ros2_channels(summary: &Value, set: &ModeSet, per_mode: &[(&str, &str)
     assert_eq!(m["profile"], "ros2");
     assert_eq!(m["metadata"]["pathmodes"]["seed"], set.seed.to_string());
     let topics = m["topics"].as_object().unwrap();
-    assert_eq!(topics.len(), 1 + per_mode.len() * set.modes.len(), "{topics:?}");
+    assert_eq!(
+        topics.len(),
+        1 + per_mode.len() * set.modes.len(),
+        "{topics:?}"
+    );
     for t in topics.values() {
         assert_eq!(t["encoding"], "cdr");
         assert_eq!(t["schema_encoding"], "ros2msg");
@@ -271,7 +275,11 @@ fn assert_ros2_channels(summary: &Value, set: &ModeSet, per_mode: &[(&str, &str)
         assert_eq!(strip[0]["points"], mode.points.len());
     }
     for id in ["start", "goal"] {
-        assert!(markers.iter().any(|x| x["ns"] == id && x["type"] == 9 && x["text"] == id));
+        assert!(
+            markers
+                .iter()
+                .any(|x| x["ns"] == id && x["type"] == 9 && x["text"] == id)
+        );
     }
 }
 
@@ -286,14 +294,21 @@ fn assert_paths(summary: &Value, set: &ModeSet, orientation: impl Fn(&[f64]) -> 
         let poses: Vec<Vec<f64>> = serde_json::from_value(path["poses"].clone()).unwrap();
         assert_eq!(poses.len(), mode.states.len());
         for ((p, state), point) in poses.iter().zip(&mode.states).zip(&mode.points) {
-            assert_eq!(&p[..3], point, "{topic}: positions are the 3-D points, exactly");
+            assert_eq!(
+                &p[..3],
+                point,
+                "{topic}: positions are the 3-D points, exactly"
+            );
             let q = orientation(state);
             for (a, b) in p[3..].iter().zip(q) {
                 assert!((a - b).abs() < 1e-12, "{topic}: {p:?} vs {state:?}");
             }
         }
         let theirs = &summary["rosbags"]["positions"][&topic];
-        assert_eq!(theirs, &path["poses"], "{topic}: rosbags reads the same poses");
+        assert_eq!(
+            theirs, &path["poses"],
+            "{topic}: rosbags reads the same poses"
+        );
     }
 }
 
@@ -313,7 +328,10 @@ fn ros2_profile_plane_paths_decode_to_the_states() {
     // The two discs are drawn (as flat cylinders).
     let markers = summary["mcap"]["markers"].as_array().unwrap();
     for disc in ["circle_0", "circle_1"] {
-        assert!(markers.iter().any(|m| m["ns"] == disc && m["type"] == 3), "{disc}");
+        assert!(
+            markers.iter().any(|m| m["ns"] == disc && m["type"] == 3),
+            "{disc}"
+        );
     }
 }
 
@@ -358,7 +376,11 @@ fn ros2_profile_surface_paths_are_the_embedding() {
     assert_ros2_channels(&summary, &set, &[("path", "nav_msgs/msg/Path")]);
     assert_paths(&summary, &set, |_| [0.0, 0.0, 0.0, 1.0]);
     let markers = summary["mcap"]["markers"].as_array().unwrap();
-    assert!(markers.iter().any(|m| m["ns"] == "surface" && m["type"] == 5));
+    assert!(
+        markers
+            .iter()
+            .any(|m| m["ns"] == "surface" && m["type"] == 5)
+    );
 }
 
 #[test]
@@ -410,14 +432,25 @@ fn ros2_profile_panda_trajectories_decode_to_the_states() {
         for (i, time) in times.iter().enumerate() {
             if i > 0 {
                 let (a, b) = (&mode.states[i - 1], &mode.states[i]);
-                travelled += a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt();
+                travelled += a
+                    .iter()
+                    .zip(b)
+                    .map(|(x, y)| (x - y).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
             }
-            assert!((time - travelled).abs() < 2e-9, "{topic} point {i}: {time} vs {travelled}");
+            assert!(
+                (time - travelled).abs() < 2e-9,
+                "{topic} point {i}: {time} vs {travelled}"
+            );
         }
         assert!(times.windows(2).all(|w| w[0] <= w[1]));
         let d = &m["displays"][&format!("/pathmodes/mode_{k}/display")];
         assert_eq!(d["trajectories"].as_array().unwrap().len(), 1);
-        assert_eq!(d["trajectories"][0], *t, "the display holds the same trajectory");
+        assert_eq!(
+            d["trajectories"][0], *t,
+            "the display holds the same trajectory"
+        );
         assert_eq!(d["start_names"], serde_json::json!(names));
         assert_eq!(d["start_positions"], serde_json::json!(mode.states[0]));
         assert_eq!(d["is_diff"], false);

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::arm::{mbm_problems, scene_world, test_robot, start_state};
+use common::arm::{mbm_problems, scene_world, start_state, test_robot};
 use pathmodes::collision::{PlacedShape, PoseSpec, ShapeSpec, World};
 use pathmodes::prelude::*;
 use pathmodes::robot::{CollisionModel, Contact, forward_kinematics};

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::arm::{mbm_problems, scene_world, test_robot, start_state};
+use common::arm::{mbm_problems, scene_world, start_state, test_robot};
 use pathmodes::io::{ArmRobot, RobotFiles};
 use pathmodes::prelude::*;
 use pathmodes::robot::CollisionModel;

@@ -26,7 +26,9 @@ pub fn world_files() -> Vec<PathBuf> {
 /// one fails the test, naming it: the data is part of every clone (see NOTICE.md).
 pub fn data(relative: &str) -> PathBuf {
     let path = match relative.strip_prefix("mbm") {
-        Some(rest) => root().join("benches/mbm").join(rest.trim_start_matches('/')),
+        Some(rest) => root()
+            .join("benches/mbm")
+            .join(rest.trim_start_matches('/')),
         None => root().join(relative),
     };
     assert!(

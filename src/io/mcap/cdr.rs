@@ -150,6 +150,9 @@ mod tests {
         let mut w = CdrWriter::new();
         w.string("");
         w.f64_seq(&[]);
-        assert_eq!(w.finish(), vec![0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(
+            w.finish(),
+            vec![0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+        );
     }
 }

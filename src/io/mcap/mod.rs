@@ -12,14 +12,14 @@ mod scene_obstacles;
 mod schemas;
 mod writer;
 
+pub use cdr::CdrWriter;
 pub use foxglove::{SCHEMA_SCENE_UPDATE, SceneUpdate, scene_update_schema};
 pub use reader::{MCAP_MAGIC, McapContents, parse_mcap, read_mcap};
+pub use ros2_schemas::{DISPLAY_TRAJECTORY, JOINT_TRAJECTORY, MARKER_ARRAY, PATH, ros2_schema};
 pub use scene_drawing::{mode_color, scene_update};
 pub use schemas::{
     JointStateMessage, METADATA_NAME, ModeMessage, ProblemMessage, SCHEMA_JOINT_STATE, SCHEMA_MODE,
     SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, joint_state_schema,
     joint_states_topic, mode_schema, problem_schema,
 };
-pub use cdr::CdrWriter;
-pub use ros2_schemas::{DISPLAY_TRAJECTORY, JOINT_TRAJECTORY, MARKER_ARRAY, PATH, ros2_schema};
 pub use writer::{McapProfile, VERSION, to_mcap_bytes, write_mcap, write_mcap_profile};

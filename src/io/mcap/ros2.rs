@@ -69,13 +69,18 @@ pub(super) fn ros2_mcap_bytes(set: &ModeSet) -> Result<Vec<u8>, String> {
         let schema_id = match schemas.get(schema) {
             Some(&id) => id,
             None => {
-                let text = ros2_schema(schema).ok_or_else(|| format!("no definition of {schema}"))?;
-                let id = w.add_schema(schema, "ros2msg", text.as_bytes()).map_err(e)?;
+                let text =
+                    ros2_schema(schema).ok_or_else(|| format!("no definition of {schema}"))?;
+                let id = w
+                    .add_schema(schema, "ros2msg", text.as_bytes())
+                    .map_err(e)?;
                 schemas.insert(schema, id);
                 id
             }
         };
-        let channel_id = w.add_channel(schema_id, topic, "cdr", &no_meta).map_err(e)?;
+        let channel_id = w
+            .add_channel(schema_id, topic, "cdr", &no_meta)
+            .map_err(e)?;
         sequence += 1;
         let header = MessageHeader {
             channel_id,

@@ -88,12 +88,26 @@ fn entity_markers(e: &SceneEntity, width: f64) -> Vec<Marker<'_>> {
     }
     for t in &e.triangles {
         let scale = [1.0; 3];
-        push(TRIANGLE_LIST, t.pose, scale, t.color, triangle_points(t), "");
+        push(
+            TRIANGLE_LIST,
+            t.pose,
+            scale,
+            t.color,
+            triangle_points(t),
+            "",
+        );
     }
     for t in &e.texts {
         // A text marker's height is scale.z, in metres.
         let h = 4.0 * width;
-        push(TEXT_VIEW_FACING, t.pose, [h, h, h], t.color, Vec::new(), &t.text);
+        push(
+            TEXT_VIEW_FACING,
+            t.pose,
+            [h, h, h],
+            t.color,
+            Vec::new(),
+            &t.text,
+        );
     }
     out
 }

@@ -9,7 +9,10 @@
 /// Every message type the profile uses or depends on: (`pkg/msg/Name`, `.msg` text).
 const DEFINITIONS: &[(&str, &str)] = &[
     ("builtin_interfaces/msg/Time", "int32 sec\nuint32 nanosec\n"),
-    ("builtin_interfaces/msg/Duration", "int32 sec\nuint32 nanosec\n"),
+    (
+        "builtin_interfaces/msg/Duration",
+        "int32 sec\nuint32 nanosec\n",
+    ),
     (
         "std_msgs/msg/Header",
         "builtin_interfaces/Time stamp\nstring frame_id\n",
@@ -18,14 +21,26 @@ const DEFINITIONS: &[(&str, &str)] = &[
         "std_msgs/msg/ColorRGBA",
         "float32 r\nfloat32 g\nfloat32 b\nfloat32 a\n",
     ),
-    ("geometry_msgs/msg/Point", "float64 x\nfloat64 y\nfloat64 z\n"),
-    ("geometry_msgs/msg/Point32", "float32 x\nfloat32 y\nfloat32 z\n"),
-    ("geometry_msgs/msg/Vector3", "float64 x\nfloat64 y\nfloat64 z\n"),
+    (
+        "geometry_msgs/msg/Point",
+        "float64 x\nfloat64 y\nfloat64 z\n",
+    ),
+    (
+        "geometry_msgs/msg/Point32",
+        "float32 x\nfloat32 y\nfloat32 z\n",
+    ),
+    (
+        "geometry_msgs/msg/Vector3",
+        "float64 x\nfloat64 y\nfloat64 z\n",
+    ),
     (
         "geometry_msgs/msg/Quaternion",
         "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n",
     ),
-    ("geometry_msgs/msg/Pose", "Point position\nQuaternion orientation\n"),
+    (
+        "geometry_msgs/msg/Pose",
+        "Point position\nQuaternion orientation\n",
+    ),
     (
         "geometry_msgs/msg/PoseStamped",
         "std_msgs/Header header\nPose pose\n",
@@ -34,8 +49,14 @@ const DEFINITIONS: &[(&str, &str)] = &[
         "geometry_msgs/msg/Transform",
         "Vector3 translation\nQuaternion rotation\n",
     ),
-    ("geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular\n"),
-    ("geometry_msgs/msg/Wrench", "Vector3 force\nVector3 torque\n"),
+    (
+        "geometry_msgs/msg/Twist",
+        "Vector3 linear\nVector3 angular\n",
+    ),
+    (
+        "geometry_msgs/msg/Wrench",
+        "Vector3 force\nVector3 torque\n",
+    ),
     ("geometry_msgs/msg/Polygon", "Point32[] points\n"),
     (
         "nav_msgs/msg/Path",
@@ -87,8 +108,14 @@ const DEFINITIONS: &[(&str, &str)] = &[
          string mesh_resource\nMeshFile mesh_file\nbool mesh_use_embedded_materials\n",
     ),
     ("visualization_msgs/msg/MarkerArray", "Marker[] markers\n"),
-    ("visualization_msgs/msg/UVCoordinate", "float32 u\nfloat32 v\n"),
-    ("visualization_msgs/msg/MeshFile", "string filename\nuint8[] data\n"),
+    (
+        "visualization_msgs/msg/UVCoordinate",
+        "float32 u\nfloat32 v\n",
+    ),
+    (
+        "visualization_msgs/msg/MeshFile",
+        "string filename\nuint8[] data\n",
+    ),
     (
         "moveit_msgs/msg/DisplayTrajectory",
         "string model_id\nRobotTrajectory[] trajectory\nRobotState trajectory_start\n",
@@ -118,7 +145,10 @@ const DEFINITIONS: &[(&str, &str)] = &[
          geometry_msgs/Pose[] subframe_poses\nbyte ADD=0\nbyte REMOVE=1\nbyte APPEND=2\n\
          byte MOVE=3\nbyte operation\n",
     ),
-    ("object_recognition_msgs/msg/ObjectType", "string key\nstring db\n"),
+    (
+        "object_recognition_msgs/msg/ObjectType",
+        "string key\nstring db\n",
+    ),
     (
         "shape_msgs/msg/SolidPrimitive",
         "uint8 BOX=1\nuint8 SPHERE=2\nuint8 CYLINDER=3\nuint8 CONE=4\nuint8 PRISM=5\n\
@@ -152,7 +182,10 @@ const PRIMITIVES: &[&str] = &[
 
 /// The `.msg` text of `name` (`pkg/msg/Name`), if it is one of ours.
 fn definition(name: &str) -> Option<&'static str> {
-    DEFINITIONS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+    DEFINITIONS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, t)| *t)
 }
 
 /// The message types a definition's fields name (`pkg/msg/Name`), sorted, each once.
