@@ -172,3 +172,45 @@ fn bench_paper_writes_its_json_contract() {
         assert!(r["vertices"]["mean"].as_f64().unwrap() > 2.0);
     }
 }
+
+/// The mode rows of a printed table: (cost, class) per mode.
+fn table_rows(stdout: &str) -> Vec<(String, String)> {
+    stdout
+        .lines()
+        .skip_while(|l| !l.trim_start().starts_with("mode"))
+        .skip(1)
+        .take_while(|l| l.trim_start().starts_with(|c: char| c.is_ascii_digit()))
+        .map(|l| {
+            let words: Vec<&str> = l.split_whitespace().collect();
+            (words[1].to_string(), words[4..].join(" "))
+        })
+        .collect()
+}
+
+#[test]
+fn the_demo_runs_the_run_pipeline_and_writes_its_picture_here() {
+    let dir = temp("demo");
+    std::fs::create_dir_all(&dir).unwrap();
+    let picture = dir.join("pathmodes-demo.png");
+    let _ = std::fs::remove_file(&picture);
+    let o = Command::new(env!("CARGO_BIN_EXE_pathmodes"))
+        .current_dir(&dir)
+        .output()
+        .expect("pathmodes runs");
+    let demo = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        demo.contains("pathmodes-demo.png"),
+        "it says where: {demo}"
+    );
+    let bytes = std::fs::read(&picture).expect("the demo writes pathmodes-demo.png");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    // The same table as `run worlds/sphere.toml`, class labels included.
+    let o = pathmodes(&["run", "worlds/sphere.toml"]);
+    assert!(o.status.success());
+    let run = String::from_utf8_lossy(&o.stdout).into_owned();
+    let (demo_rows, run_rows) = (table_rows(&demo), table_rows(&run));
+    assert!(!demo_rows.is_empty(), "{demo}");
+    assert_eq!(demo_rows, run_rows, "demo:\n{demo}\nrun:\n{run}");
+    assert!(demo_rows.iter().all(|(_, class)| class != "-"), "{demo}");
+}
