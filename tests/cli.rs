@@ -199,10 +199,7 @@ fn the_demo_runs_the_run_pipeline_and_writes_its_picture_here() {
         .expect("pathmodes runs");
     let demo = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(
-        demo.contains("pathmodes-demo.png"),
-        "it says where: {demo}"
-    );
+    assert!(demo.contains("pathmodes-demo.png"), "it says where: {demo}");
     let bytes = std::fs::read(&picture).expect("the demo writes pathmodes-demo.png");
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
     // The same table as `run worlds/sphere.toml`, class labels included.

@@ -514,5 +514,5 @@ fn export_and_compress_take_the_ros2_profile_and_the_default_stays_byte_identica
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let c = read_ros2_with_python(&out);
     assert_eq!(c["mcap"]["profile"], "ros2");
-    assert!(c["mcap"]["paths"].as_object().unwrap().len() >= 1);
+    assert!(!c["mcap"]["paths"].as_object().unwrap().is_empty());
 }
