@@ -6,7 +6,15 @@
 //!   (limits, self-collision, world collision) of a Panda configuration in the
 //!   MotionBenchMaker scene `bookshelf_small_panda/scene0001` — its start state (free, so
 //!   every pair is looked at), and random configurations (a mix of free and colliding).
-//!   Targets: ≤ 20 µs with meshes, ≤ 2 µs with spheres.
+//!   Targets: ≤ 20 µs with meshes, ≤ 2 µs with spheres. `spheres` is the SIMD sphere
+//!   path (`f32`; target ≤ 0.3 µs), `spheres_scalar` the same spheres on the scalar
+//!   collider (`f64` kinematics, parry).
+//! - `arm/panda_fk8`: the SIMD sphere path's kinematics of 8 configurations at once
+//!   (`f32x8` lanes; target ≤ 0.5 µs).
+//! - `arm/panda_motion/{spheres,spheres_scalar}/{start,random}`: one motion check of a
+//!   Δ-long segment (Δ = 0.1 of the extent, 10 states at the default resolution) out of
+//!   the start state or a random free state — batched over 8 lanes on `spheres` (the
+//!   rake; target ≤ 3 µs), one by one on `spheres_scalar`.
 //!
 //! Times are the benchmark thread's **CPU time** (`CLOCK_THREAD_CPUTIME_ID`), not wall
 //! time, so that other processes on a loaded machine do not count. Run with
@@ -19,14 +27,15 @@ use pathmodes::collision::World;
 use pathmodes::io::load_moveit_scene;
 use pathmodes::prelude::*;
 use pathmodes::robot::{
-    ArmGroup, CollisionModel, Robot, RobotCollider, Srdf, forward_kinematics_into,
+    ArmGroup, CollisionModel, Robot, RobotCollider, SimdKinematics, Srdf, forward_kinematics_into,
 };
 use pathmodes::space::{Arm, PlannerRng};
-use pathmodes::validity::ArmValidity;
+use pathmodes::validity::{ArmValidity, MotionValidator, MotionValidity, RakeMotion};
 use rand::SeedableRng;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use wide::f32x8;
 
 /// The calling thread's CPU time in nanoseconds.
 fn thread_cpu_ns() -> u64 {
@@ -137,11 +146,32 @@ fn bench_arm(c: &mut Criterion<CpuTime>) {
             black_box(&poses);
         })
     });
+    let fk = SimdKinematics::new(&robot, &arm.group().variables(&robot), arm.template());
+    let lanes: Vec<Vec<f32x8>> = random
+        .chunks(8)
+        .map(|c| {
+            (0..7)
+                .map(|d| f32x8::from(std::array::from_fn::<f32, 8, _>(|l| c[l][d] as f32)))
+                .collect()
+        })
+        .collect();
+    let mut frames = Vec::new();
+    let mut k = 0;
+    group.bench_function("panda_fk8", |b| {
+        b.iter(|| {
+            k = (k + 1) % lanes.len();
+            fk.forward(black_box(&lanes[k]), &mut frames);
+            black_box(&frames);
+        })
+    });
     let models = [
         ("meshes", CollisionModel::Meshes { exact: false }),
         ("exact_meshes", CollisionModel::Meshes { exact: true }),
         ("spheres", CollisionModel::Spheres),
+        ("spheres_scalar", CollisionModel::Spheres),
     ];
+    let delta = 0.1 * arm.maximum_extent();
+    let resolution = 0.01 * arm.maximum_extent();
     for (name, model) in models {
         let geometry = if model == CollisionModel::Spheres {
             &spheres
@@ -149,7 +179,15 @@ fn bench_arm(c: &mut Criterion<CpuTime>) {
             &robot
         };
         let collider = RobotCollider::with_geometry(&robot, geometry, model, Some(&srdf)).unwrap();
-        let validity = ArmValidity::new(arm.clone(), Arc::new(collider), world.clone());
+        let mut validity = ArmValidity::new(arm.clone(), Arc::new(collider), world.clone());
+        if name == "spheres_scalar" {
+            validity = validity.without_simd();
+        }
+        assert_eq!(
+            validity.simd().is_some(),
+            name == "spheres",
+            "{name}: the SIMD path"
+        );
         assert!(validity.is_valid(&start), "{name}: the start state is free");
         let free = random.iter().filter(|s| validity.is_valid(s)).count();
         eprintln!("{name}: {free} of {} random states free", random.len());
@@ -163,6 +201,46 @@ fn bench_arm(c: &mut Criterion<CpuTime>) {
                 black_box(validity.is_valid(black_box(&random[k])))
             })
         });
+        if model != CollisionModel::Spheres {
+            continue;
+        }
+        let motion: Box<dyn MotionValidity<Arm>> = match validity.simd() {
+            Some(simd) => Box::new(RakeMotion::new(simd.clone(), resolution)),
+            None => Box::new(MotionValidator::new(resolution)),
+        };
+        // Δ-long segments out of the start state and out of random free states.
+        let free: Vec<&Vec<f64>> = random.iter().filter(|s| validity.is_valid(s)).collect();
+        let segment = |a: &Vec<f64>, rng: &mut PlannerRng| {
+            let towards = arm.sample_uniform(rng);
+            let d = arm.distance(a, &towards);
+            (
+                a.clone(),
+                arm.interpolate(a, &towards, (delta / d).min(1.0)),
+            )
+        };
+        let mut rng = PlannerRng::seed_from_u64(2);
+        let from_start: Vec<_> = (0..256).map(|_| segment(&start, &mut rng)).collect();
+        let from_random: Vec<_> = (0..256)
+            .map(|i| segment(free[i % free.len()], &mut rng))
+            .collect();
+        for (what, segments) in [("start", &from_start), ("random", &from_random)] {
+            let ok = segments
+                .iter()
+                .filter(|(a, b)| motion.check(&arm, &validity, a, b))
+                .count();
+            eprintln!(
+                "{name}: {ok} of {} Δ-long motions from {what} free",
+                segments.len()
+            );
+            let mut k = 0;
+            group.bench_function(format!("panda_motion/{name}/{what}"), |b| {
+                b.iter(|| {
+                    k = (k + 1) % segments.len();
+                    let (a, s) = &segments[k];
+                    black_box(motion.check(&arm, &validity, black_box(a), black_box(s)))
+                })
+            });
+        }
     }
     group.finish();
 }

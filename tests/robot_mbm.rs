@@ -140,3 +140,101 @@ fn start_states_are_free_with_spheres() {
         bad.join("\n")
     );
 }
+
+/// The SIMD sphere path answers what the scalar sphere collider answers, on random
+/// configurations and segments of the Panda and UR5 in MotionBenchMaker scenes — up to
+/// `f32` rounding at contact: every disagreement is settled by growing or shrinking the
+/// robot's spheres by 0.1 mm.
+#[test]
+fn simd_spheres_agree_with_the_scalar_spheres() {
+    use pathmodes::space::PlannerRng;
+    use pathmodes::validity::{MotionValidator, RakeMotion, SimdArm};
+    use rand::SeedableRng;
+    const TOLERANCE: f32 = 1e-4;
+    for name in ["panda", "ur5"] {
+        let robot = shared_robot(name).expect("the shared robots (../shared/data)");
+        let problems = mbm_problems(name).expect("the MotionBenchMaker problems");
+        let collider = Arc::new(robot.collider(CollisionModel::Spheres));
+        let mut rng = PlannerRng::seed_from_u64(11);
+        let (mut states, mut colliding, mut near, mut segments) = (0, 0, 0, 0);
+        for (scenario, scene, request) in problems.iter().step_by(5) {
+            let (names, positions) = start_state(request);
+            let q = robot.configuration(&names, &positions);
+            let validity = robot.validity(collider.clone(), scene_world(scene), q.clone());
+            let simd = validity
+                .simd()
+                .unwrap_or_else(|| panic!("{scenario}: no SIMD path for a primitive scene"))
+                .clone();
+            let grown = SimdArm::inflated(&simd, TOLERANCE);
+            let shrunk = SimdArm::inflated(&simd, -TOLERANCE);
+            let arm = validity.arm().clone();
+            let start = arm.state_of(&q);
+            let mut batch = Vec::new();
+            for k in 0..200 {
+                // Half uniform, half near the (free) start state: many states near contact.
+                let s = if k % 2 == 0 {
+                    arm.sample_uniform(&mut rng)
+                } else {
+                    arm.sample_near(&start, 0.1 * arm.maximum_extent(), &mut rng)
+                };
+                let scalar = validity.contact(&s).is_none();
+                let fast = simd.state_free(&s);
+                if scalar != fast {
+                    near += 1;
+                    assert!(
+                        if scalar {
+                            shrunk.state_free(&s)
+                        } else {
+                            !grown.state_free(&s)
+                        },
+                        "{scenario}: {s:?} is {} on the scalar spheres and {} on SIMD beyond {TOLERANCE} m",
+                        if scalar { "free" } else { "in collision" },
+                        if fast { "free" } else { "in collision" },
+                    );
+                }
+                states += 1;
+                colliding += usize::from(!scalar);
+                batch.push(s);
+                if batch.len() == 8 {
+                    // Eight lanes at once: in collision exactly when some lane is.
+                    let refs: Vec<&[f64]> = batch.iter().map(|s| s.as_slice()).collect();
+                    let each = batch.iter().all(|s| simd.state_free(s));
+                    assert_eq!(simd.states_free(&refs), each, "{scenario}: a batch of 8");
+                    batch.clear();
+                }
+            }
+            // Motions: the rake checks the states the one-by-one validator checks.
+            let resolution = 0.01 * arm.maximum_extent();
+            let one_by_one = MotionValidator::new(resolution);
+            let scalar_valid = |s: &Vec<f64>| validity.contact(s).is_none();
+            for _ in 0..40 {
+                let a = arm.sample_near(&start, 0.05 * arm.maximum_extent(), &mut rng);
+                let b = arm.sample_near(&a, 0.2 * arm.maximum_extent(), &mut rng);
+                if !scalar_valid(&a) {
+                    continue;
+                }
+                segments += 1;
+                let want = one_by_one.check(&*arm, &scalar_valid, &a, &b);
+                let rake = |simd: &SimdArm| {
+                    let motion = RakeMotion::new(Arc::new(simd.clone()), resolution);
+                    let valid = |s: &Vec<f64>| simd.state_free(s);
+                    pathmodes::validity::MotionValidity::check(&motion, &*arm, &valid, &a, &b)
+                };
+                if rake(&simd) != want {
+                    near += 1;
+                    assert!(
+                        if want { rake(&shrunk) } else { !rake(&grown) },
+                        "{scenario}: segment {a:?} → {b:?} disagrees beyond {TOLERANCE} m"
+                    );
+                }
+            }
+        }
+        assert!(
+            colliding * 10 > states && colliding * 10 < states * 9,
+            "{name}: {colliding} of {states} states collide: not a mixed sample"
+        );
+        eprintln!(
+            "{name}: {states} states ({colliding} colliding), {segments} segments, {near} within {TOLERANCE} m of contact"
+        );
+    }
+}

@@ -7,16 +7,20 @@
 
 mod body;
 mod broad_phase;
+mod lanes;
 pub mod mesh;
 mod pose;
 pub mod rotation;
 pub mod shape;
 mod spec;
+mod sphere_scene;
 pub mod sweep;
 mod world;
 
 pub use body::{Body, BodyHit};
 pub use broad_phase::BroadPhaseKind;
+pub use lanes::Lanes;
 pub use pose::{PoseSpec, RigidPose, to_parry};
 pub use spec::{PlacedShape, ShapeSpec};
+pub use sphere_scene::{Primitive, PrimitiveKind, SphereScene};
 pub use world::World;

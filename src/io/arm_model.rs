@@ -12,7 +12,7 @@ use std::sync::Arc;
 
 /// The collision model names a problem may use.
 pub const MODEL_NAMES: &str =
-    "convex-parts (default), convex (\"mesh\" is the same), exact, spheres";
+    "convex-parts (default), convex (\"mesh\" is the same), exact, spheres, spheres-scalar";
 
 /// A robot's collision geometry, built once and shared by every problem.
 pub(super) struct ArmModel {
@@ -42,7 +42,7 @@ impl ArmModel {
                 "exact",
                 RobotCollider::new(robot, CollisionModel::Meshes { exact: true }, srdf)?,
             ),
-            "spheres" => {
+            "spheres" | "spheres-scalar" => {
                 let path = files.spherized.as_ref().ok_or_else(|| {
                     invalid(format!(
                         "model \"spheres\" needs a spherized URDF (robot.spherized, or {} beside {})",
@@ -52,7 +52,11 @@ impl ArmModel {
                 })?;
                 let spheres = Robot::from_urdf_file(path)?;
                 (
-                    "spheres",
+                    if name == Some("spheres-scalar") {
+                        "spheres-scalar"
+                    } else {
+                        "spheres"
+                    },
                     RobotCollider::with_geometry(robot, &spheres, CollisionModel::Spheres, srdf)?,
                 )
             }
@@ -68,7 +72,8 @@ impl ArmModel {
         })
     }
 
-    /// `"convex"`, `"convex-parts"`, `"exact"` or `"spheres"`.
+    /// `"convex"`, `"convex-parts"`, `"exact"`, `"spheres"` (the SIMD sphere path where it
+    /// applies) or `"spheres-scalar"` (the same spheres on the scalar collider only).
     pub(super) fn name(&self) -> &'static str {
         self.name
     }
@@ -87,11 +92,12 @@ impl ArmModel {
 
     /// Self- and world-collision checks of `arm` among `world`.
     pub(super) fn validity(&self, arm: &Arm, world: Arc<World>) -> Result<ArmValidity> {
-        Ok(ArmValidity::new(
-            Arc::new(arm.clone()),
-            self.collider.clone(),
-            world,
-        ))
+        let validity = ArmValidity::new(Arc::new(arm.clone()), self.collider.clone(), world);
+        Ok(if self.name == "spheres-scalar" {
+            validity.without_simd()
+        } else {
+            validity
+        })
     }
 }
 

@@ -12,7 +12,7 @@ use crate::io::AnyProblem;
 use crate::problem::{MotionCheck, PlannerParams, Problem};
 use crate::robot::{ArmGroup, Robot, Srdf};
 use crate::space::{Arm, ByEmbedding, StateSpace};
-use crate::validity::ArmValidity;
+use crate::validity::{ArmValidity, RakeMotion};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -225,8 +225,29 @@ impl ArmRobot {
         let goal = space
             .state_from_coordinates(&query.goal)
             .map_err(|e| rename(e, "goal"))?;
-        Problem::new(name, space, validity, start, goal, params)
+        arm_problem(name, space, validity, start, goal, params)
     }
+}
+
+/// The problem, its motions checked on the SIMD sphere path when its states are
+/// ([`RakeMotion`]; the same states at the same resolution as the default validator).
+fn arm_problem(
+    name: impl Into<String>,
+    space: ByEmbedding<Arm>,
+    validity: ArmValidity,
+    start: Vec<f64>,
+    goal: Vec<f64>,
+    params: PlannerParams,
+) -> Result<Problem<ByEmbedding<Arm>>> {
+    let simd = validity.simd().cloned();
+    let problem = Problem::new(name, space, validity, start, goal, params)?;
+    Ok(match simd {
+        Some(simd) => {
+            let resolution = problem.motion.resolution();
+            problem.with_motion(RakeMotion::new(simd, resolution))
+        }
+        None => problem,
+    })
 }
 
 fn rename(e: Error, what: &str) -> Error {
@@ -328,7 +349,7 @@ pub(super) fn build_arm(
     let goal = space
         .state_from_coordinates(&query.goal)
         .map_err(|e| rename(e, "query.goal"))?;
-    Problem::new(file.name, space, validity, start, goal, file.planner)
+    arm_problem(file.name, space, validity, start, goal, file.planner)
 }
 
 /// The names of the joints an arm state's coordinates are positions of.

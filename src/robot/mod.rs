@@ -9,6 +9,8 @@ mod link_shapes;
 mod mesh_path;
 mod model;
 mod obb;
+mod simd_fk;
+mod sphere_arm;
 mod srdf;
 mod urdf;
 
@@ -20,4 +22,6 @@ pub use kinematics::{
 pub use link_shapes::{CollisionModel, LinkShape, pose_to_parry};
 pub use mesh_path::resolve_mesh_path;
 pub use model::{Joint, JointKind, JointLimits, Link, LinkCollision, LinkGeometry, Mimic, Robot};
+pub use simd_fk::{LanePose, SimdKinematics};
+pub use sphere_arm::{SphereArm, SphereScratch};
 pub use srdf::{Srdf, SrdfGroup};

@@ -11,6 +11,7 @@ pub mod sanity;
 
 pub use arm::{Arm, ArmState};
 pub use by_embedding::ByEmbedding;
+pub(crate) use se2::wrap_pi;
 pub use se2::{Se2, Se2State};
 pub use se3::{Se3, Se3State};
 pub use state_space::{PlannerRng, StateSpace};

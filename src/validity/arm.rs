@@ -1,8 +1,8 @@
 //! [`ArmValidity`]: joint limits, self-collision and world collision of a URDF arm.
 
-use super::StateValidity;
+use super::{SimdArm, StateValidity};
 use crate::collision::World;
-use crate::robot::{CollisionScratch, Contact, RobotCollider};
+use crate::robot::{CollisionModel, CollisionScratch, Contact, RobotCollider};
 use crate::space::{Arm, ArmState, StateSpace};
 use nalgebra::Isometry3;
 use std::cell::RefCell;
@@ -11,6 +11,10 @@ use std::sync::Arc;
 /// A state of an [`Arm`] is free when every joint is within its limits and the robot,
 /// posed by forward kinematics, touches neither itself (see [`RobotCollider`] for the
 /// pairs checked) nor an obstacle of the world.
+///
+/// With the `spheres` model among a world of primitives the states are checked on the
+/// SIMD sphere path ([`SimdArm`], `f32`); [`ArmValidity::contact`] and the reports stay
+/// on the scalar collider (`f64` kinematics, parry).
 ///
 /// ```
 /// use pathmodes::prelude::*;
@@ -43,6 +47,7 @@ pub struct ArmValidity {
     arm: Arc<Arm>,
     collider: Arc<RobotCollider>,
     world: Arc<World>,
+    simd: Option<Arc<SimdArm>>,
 }
 
 /// Per-thread buffers: configuration, link poses, shape poses.
@@ -53,13 +58,31 @@ thread_local! {
 }
 
 impl ArmValidity {
-    /// The checker of `arm`'s states with `collider`'s shapes among `world`'s obstacles.
+    /// The checker of `arm`'s states with `collider`'s shapes among `world`'s obstacles,
+    /// on the SIMD sphere path when the collider's model is [`CollisionModel::Spheres`]
+    /// and that path applies (see [`SimdArm::new`]).
     pub fn new(arm: Arc<Arm>, collider: Arc<RobotCollider>, world: Arc<World>) -> Self {
+        let simd = (collider.model() == CollisionModel::Spheres)
+            .then(|| SimdArm::new(arm.clone(), &collider, &world))
+            .flatten()
+            .map(Arc::new);
         Self {
             arm,
             collider,
             world,
+            simd,
         }
+    }
+
+    /// The same checker on the scalar collider only (to compare the two paths).
+    pub fn without_simd(mut self) -> Self {
+        self.simd = None;
+        self
+    }
+
+    /// The SIMD sphere path, when states are checked on it.
+    pub fn simd(&self) -> Option<&Arc<SimdArm>> {
+        self.simd.as_ref()
     }
 
     /// The space.
@@ -123,7 +146,11 @@ impl ArmValidity {
 
 impl StateValidity<ArmState> for ArmValidity {
     fn is_valid(&self, state: &ArmState) -> bool {
-        self.limit_violation_fast(state) && self.contact(state).is_none()
+        self.limit_violation_fast(state)
+            && match &self.simd {
+                Some(simd) => simd.state_free(state),
+                None => self.contact(state).is_none(),
+            }
     }
 
     fn collision_report(&self, state: &ArmState) -> Option<String> {

@@ -6,6 +6,7 @@ mod motion;
 mod motion_check;
 mod obstacles;
 mod rigid;
+mod simd_arm;
 mod state;
 
 pub use arm::ArmValidity;
@@ -14,4 +15,5 @@ pub use motion::MotionValidator;
 pub use motion_check::MotionValidity;
 pub use obstacles::{Ball, Circle, PlaneObstacles, Polygon, SurfaceObstacles};
 pub use rigid::RigidValidity;
+pub use simd_arm::{RakeMotion, SimdArm};
 pub use state::{AlwaysValid, StateValidity};

@@ -1,0 +1,143 @@
+//! [`Lanes`]: the arithmetic the SIMD sphere path needs, for one `f32` or eight lanes.
+//!
+//! The sphere kinematics ([`SphereArm`](crate::robot::SphereArm)) and the sphere-scene
+//! tests ([`SphereScene`](super::SphereScene)) are written once over this trait: with
+//! `f32` they check one configuration, with [`f32x8`] eight at once (a batch of
+//! configurations, e.g. the states of a motion spread over the lanes).
+
+use std::ops::{Add, Mul, Neg, Sub};
+use wide::f32x8;
+
+/// One `f32` or a vector of `f32` lanes, with lane-wise arithmetic.
+///
+/// ```
+/// use pathmodes::collision::Lanes;
+/// use wide::f32x8;
+/// let x = f32x8::from([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+/// assert!(x.any_le(f32x8::splat(0.5)));
+/// assert!(!x.any_le(f32x8::splat(-1.0)));
+/// assert_eq!(x.lane_max(), 7.0);
+/// assert!(<f32 as Lanes>::splat(2.0).any_le(2.0));
+/// ```
+pub trait Lanes:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// Number of lanes.
+    const WIDTH: usize;
+    /// Every lane `x`.
+    fn splat(x: f32) -> Self;
+    /// Lane-wise sine and cosine.
+    fn sin_cos(self) -> (Self, Self);
+    /// Lane-wise maximum.
+    fn max(self, other: Self) -> Self;
+    /// Lane-wise minimum.
+    fn min(self, other: Self) -> Self;
+    /// Lane-wise absolute value.
+    fn abs(self) -> Self;
+    /// Lane-wise square root.
+    fn sqrt(self) -> Self;
+    /// Whether `self ≤ other` in at least one lane.
+    fn any_le(self, other: Self) -> bool;
+    /// The largest lane.
+    fn lane_max(self) -> f32;
+    /// `self · a + b`, lane-wise (fused where the target has FMA).
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+}
+
+impl Lanes for f32 {
+    const WIDTH: usize = 1;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        x
+    }
+
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f32::sin_cos(self)
+    }
+
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        f32::max(self, other)
+    }
+
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        f32::min(self, other)
+    }
+
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32::abs(self)
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f32::sqrt(self)
+    }
+
+    #[inline(always)]
+    fn any_le(self, other: Self) -> bool {
+        self <= other
+    }
+
+    #[inline(always)]
+    fn lane_max(self) -> f32 {
+        self
+    }
+}
+
+impl Lanes for f32x8 {
+    const WIDTH: usize = 8;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        f32x8::splat(x)
+    }
+
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f32x8::sin_cos(self)
+    }
+
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        f32x8::max(self, other)
+    }
+
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        f32x8::min(self, other)
+    }
+
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32x8::abs(self)
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f32x8::sqrt(self)
+    }
+
+    #[inline(always)]
+    fn any_le(self, other: Self) -> bool {
+        self.simd_le(other).any()
+    }
+
+    #[inline(always)]
+    fn lane_max(self) -> f32 {
+        self.to_array()
+            .into_iter()
+            .fold(f32::NEG_INFINITY, f32::max)
+    }
+
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        f32x8::mul_add(self, a, b)
+    }
+}

@@ -1,0 +1,269 @@
+//! [`SimdKinematics`]: forward kinematics of a planning group in `f32`, for one
+//! configuration or eight at once ([`Lanes`]).
+//!
+//! Every moving joint of the group becomes a turn about (or a slide along) the local
+//! `z` axis of a *joint frame*: a joint with axis `a` is `Q·Rz(θ)·Qᵀ` with `Q` taking `z`
+//! to `a`, so `Q` folds into the constant transform before the joint and `Qᵀ` into
+//! everything after it. Fixed joints, joints held at the template and mimic joints of
+//! held joints fold into those constants too; what is left per joint is one constant
+//! pose product and a rotation about `z` (12 multiply-adds and a sine–cosine).
+
+use super::kinematics::joint_transform;
+use super::model::{JointKind, Robot};
+use crate::collision::Lanes;
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+
+/// A rigid pose with lane values: rotation `r` (row-major 3×3) and translation `t`.
+#[derive(Clone, Copy, Debug)]
+pub struct LanePose<T> {
+    /// Rotation matrix, row-major.
+    pub r: [T; 9],
+    /// Translation.
+    pub t: [T; 3],
+}
+
+impl<T: Lanes> LanePose<T> {
+    /// The identity in every lane.
+    pub fn identity() -> Self {
+        let (o, l) = (T::splat(0.0), T::splat(1.0));
+        Self {
+            r: [l, o, o, o, l, o, o, o, l],
+            t: [o; 3],
+        }
+    }
+
+    /// A constant pose in every lane.
+    fn splat(c: &Constant) -> Self {
+        Self {
+            r: c.r.map(T::splat),
+            t: c.t.map(T::splat),
+        }
+    }
+
+    /// The point `p` (given in this pose's frame) in the outer frame.
+    #[inline(always)]
+    pub fn apply(&self, p: [f32; 3]) -> [T; 3] {
+        let r = &self.r;
+        let [x, y, z] = p.map(T::splat);
+        [
+            r[0].mul_add(x, r[1].mul_add(y, r[2].mul_add(z, self.t[0]))),
+            r[3].mul_add(x, r[4].mul_add(y, r[5].mul_add(z, self.t[1]))),
+            r[6].mul_add(x, r[7].mul_add(y, r[8].mul_add(z, self.t[2]))),
+        ]
+    }
+
+    /// `self · c` for a constant pose `c`.
+    #[inline(always)]
+    fn then(&self, c: &Constant) -> Self {
+        let a = &self.r;
+        let b = c.r.map(T::splat);
+        let mut r = [T::splat(0.0); 9];
+        for i in 0..3 {
+            for k in 0..3 {
+                r[3 * i + k] = a[3 * i].mul_add(
+                    b[k],
+                    a[3 * i + 1].mul_add(b[3 + k], a[3 * i + 2] * b[6 + k]),
+                );
+            }
+        }
+        let t = self.apply(c.t);
+        Self { r, t }
+    }
+}
+
+/// A constant rigid pose in `f32`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Constant {
+    r: [f32; 9],
+    t: [f32; 3],
+}
+
+impl Constant {
+    fn of(p: &Isometry3<f64>) -> Self {
+        let m = p.rotation.to_rotation_matrix();
+        let m = m.matrix();
+        Self {
+            r: std::array::from_fn(|k| m[(k / 3, k % 3)] as f32),
+            t: std::array::from_fn(|k| p.translation.vector[k] as f32),
+        }
+    }
+}
+
+/// One moving joint: a new joint frame `frames[parent] · before · Jz(θ)`, where
+/// `θ = multiplier · q[state] + offset` and `Jz` turns about or slides along `z`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct MovingJoint {
+    parent: usize,
+    before: Constant,
+    state: usize,
+    multiplier: f32,
+    offset: f32,
+    prismatic: bool,
+}
+
+/// Forward kinematics of a planning group's joint frames (see the module docs), with
+/// the pose of every link as a constant pose in one of them.
+///
+/// ```
+/// use pathmodes::robot::{Robot, SimdKinematics, forward_kinematics};
+/// use wide::f32x8;
+/// let urdf = r#"<robot name="r">
+///   <link name="a"/><link name="b"/><link name="c"/>
+///   <joint name="turn" type="continuous">
+///     <parent link="a"/><child link="b"/><axis xyz="0 1 1"/>
+///   </joint>
+///   <joint name="reach" type="fixed">
+///     <parent link="b"/><child link="c"/><origin xyz="1 0 0"/>
+///   </joint>
+/// </robot>"#;
+/// let robot = Robot::from_urdf_str(urdf, std::path::Path::new(".")).unwrap();
+/// let fk = SimdKinematics::new(&robot, &[0], &[0.0]);
+/// let c = robot.link_index("c").unwrap();
+/// let (frame, local) = fk.link_frame(c).unwrap();
+/// let mut frames = Vec::new();
+/// fk.forward(&[f32x8::splat(0.7)], &mut frames);
+/// let p = frames[frame].apply(local);
+/// let want = forward_kinematics(&robot, &[0.7])[c].translation.vector;
+/// for k in 0..3 {
+///     assert!((p[k].to_array()[5] as f64 - want[k]).abs() < 1e-6);
+/// }
+/// ```
+#[derive(Clone, Debug)]
+pub struct SimdKinematics {
+    joints: Vec<MovingJoint>,
+    /// Per link: its joint frame (0 is the root's) and its pose in that frame.
+    links: Vec<(usize, Isometry3<f64>)>,
+    dimension: usize,
+}
+
+impl SimdKinematics {
+    /// The kinematics of `robot` whose state coordinate `k` is configuration variable
+    /// `variables[k]` (see [`Robot::movable_joints`]), every other movable joint held at
+    /// its value in the full configuration `template`.
+    ///
+    /// # Panics
+    /// When `template` is not one value per movable joint or a variable is out of range.
+    pub fn new(robot: &Robot, variables: &[usize], template: &[f64]) -> Self {
+        assert_eq!(
+            template.len(),
+            robot.dof(),
+            "a template value per movable joint"
+        );
+        let mut anchors: Vec<Option<(usize, Isometry3<f64>)>> = vec![None; robot.links().len()];
+        anchors[robot.root()] = Some((0, Isometry3::identity()));
+        let mut joints = Vec::new();
+        for &j in robot.joint_order() {
+            let joint = &robot.joints()[j];
+            let Some((frame, at_parent)) = anchors[joint.parent] else {
+                continue;
+            };
+            let source = match (joint.variable, joint.mimic) {
+                (Some(v), _) => Some((v, 1.0, 0.0)),
+                (None, Some(m)) => Some((m.variable, m.multiplier, m.offset)),
+                (None, None) => None,
+            };
+            let moving = source
+                .filter(|_| joint.kind != JointKind::Fixed)
+                .and_then(|(v, m, o)| variables.iter().position(|&x| x == v).map(|s| (s, m, o)));
+            anchors[joint.child] = Some(match moving {
+                None => {
+                    let position = source.map_or(0.0, |(v, m, o)| m * template[v] + o);
+                    (frame, at_parent * joint_transform(joint, position))
+                }
+                Some((state, multiplier, offset)) => {
+                    let q = z_to(&joint.axis.into_inner());
+                    let before =
+                        at_parent * joint.origin * Isometry3::from_parts(Default::default(), q);
+                    joints.push(MovingJoint {
+                        parent: frame,
+                        before: Constant::of(&before),
+                        state,
+                        multiplier: multiplier as f32,
+                        offset: offset as f32,
+                        prismatic: joint.kind == JointKind::Prismatic,
+                    });
+                    (
+                        joints.len(),
+                        Isometry3::from_parts(Default::default(), q.inverse()),
+                    )
+                }
+            });
+        }
+        let links = anchors
+            .into_iter()
+            .map(|a| a.unwrap_or((0, Isometry3::identity())))
+            .collect();
+        Self {
+            joints,
+            links,
+            dimension: variables.len(),
+        }
+    }
+
+    /// Number of state coordinates.
+    pub fn dimension(&self) -> usize {
+        self.dimension
+    }
+
+    /// Number of joint frames (the root's and one per moving joint).
+    pub fn frames(&self) -> usize {
+        self.joints.len() + 1
+    }
+
+    /// The joint frame link `link` is fixed in, and the position in that frame of the
+    /// link-frame point `(0, 0, 0)`.
+    pub fn link_frame(&self, link: usize) -> Option<(usize, [f32; 3])> {
+        self.links.get(link).map(|(f, p)| {
+            let t = p.translation.vector;
+            (*f, [t.x as f32, t.y as f32, t.z as f32])
+        })
+    }
+
+    /// The point `p` of link `link`'s frame in its joint frame, and that frame.
+    pub fn in_frame(&self, link: usize, p: [f64; 3]) -> (usize, [f32; 3]) {
+        let (f, pose) = &self.links[link];
+        let w = pose * nalgebra::Point3::new(p[0], p[1], p[2]);
+        (*f, [w.x as f32, w.y as f32, w.z as f32])
+    }
+
+    /// The world pose of every joint frame at the state `q` (one lane value per state
+    /// coordinate), into `frames` (resized; no allocation once it has the capacity).
+    ///
+    /// # Panics
+    /// When `q` is shorter than [`SimdKinematics::dimension`].
+    #[inline]
+    pub fn forward<T: Lanes>(&self, q: &[T], frames: &mut Vec<LanePose<T>>) {
+        assert!(q.len() >= self.dimension, "a value per state coordinate");
+        frames.clear();
+        frames.push(LanePose::identity());
+        for j in &self.joints {
+            let mut p = if j.parent == 0 {
+                LanePose::splat(&j.before)
+            } else {
+                frames[j.parent].then(&j.before)
+            };
+            let theta = q[j.state].mul_add(T::splat(j.multiplier), T::splat(j.offset));
+            if j.prismatic {
+                for i in 0..3 {
+                    p.t[i] = p.r[3 * i + 2].mul_add(theta, p.t[i]);
+                }
+            } else {
+                let (s, c) = theta.sin_cos();
+                for i in 0..3 {
+                    let (x, y) = (p.r[3 * i], p.r[3 * i + 1]);
+                    p.r[3 * i] = c.mul_add(x, s * y);
+                    p.r[3 * i + 1] = c.mul_add(y, -(s * x));
+                }
+            }
+            frames.push(p);
+        }
+    }
+}
+
+/// A rotation taking `z` to the unit vector `axis`.
+fn z_to(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::rotation_between(&Vector3::z(), axis).unwrap_or_else(|| {
+        // `axis` is −z: half a turn about x.
+        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+    })
+}

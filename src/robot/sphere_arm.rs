@@ -1,0 +1,235 @@
+//! [`SphereArm`]: the collision spheres of a planning group on [`SimdKinematics`], checked
+//! against a [`SphereScene`] and against each other for one configuration or eight.
+
+use super::collider::RobotCollider;
+use super::model::Robot;
+use super::simd_fk::{LanePose, SimdKinematics};
+use crate::collision::{Lanes, SphereScene};
+
+/// A sphere in a joint frame: centre and radius.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Sphere {
+    c: [f32; 3],
+    r: f32,
+}
+
+/// The spheres of one link.
+#[derive(Clone, Debug, PartialEq)]
+struct SphereLink {
+    /// Index in [`Robot::links`].
+    link: usize,
+    /// Its joint frame.
+    frame: usize,
+    /// A sphere around all of its spheres.
+    bound: Sphere,
+    /// Its spheres, a range of [`SphereArm::spheres`].
+    spheres: std::ops::Range<usize>,
+}
+
+/// Buffers of one query (joint frames and link bounding-sphere centres); keep one per
+/// thread and lane type.
+#[derive(Clone, Debug, Default)]
+pub struct SphereScratch<T> {
+    frames: Vec<LanePose<T>>,
+    bounds: Vec<[T; 3]>,
+}
+
+impl<T> SphereScratch<T> {
+    /// Empty buffers.
+    pub const fn new() -> Self {
+        Self {
+            frames: Vec::new(),
+            bounds: Vec::new(),
+        }
+    }
+}
+
+/// The sphere model of a planning group: every link's collision spheres in its joint
+/// frame, a bounding sphere per link, and the link pairs checked for self-collision
+/// (those of the [`RobotCollider`] it was built from, so the SRDF's disabled pairs and
+/// adjacent links are left out exactly as there).
+///
+/// A query computes the joint frames ([`SimdKinematics::forward`]), then per link tests
+/// the bounding sphere against the scene's primitives within its reach and only on a
+/// hit the link's own spheres, then the self pairs the same way, and stops at the
+/// first contact. With [`f32x8`](wide::f32x8) lanes it answers whether *any* of the
+/// eight configurations collides.
+#[derive(Clone, Debug)]
+pub struct SphereArm {
+    kinematics: SimdKinematics,
+    links: Vec<SphereLink>,
+    spheres: Vec<Sphere>,
+    pairs: Vec<(usize, usize)>,
+}
+
+impl SphereArm {
+    /// The sphere model of `collider` (whose shapes must all be balls, as with
+    /// [`CollisionModel::Spheres`](super::CollisionModel::Spheres); `None` otherwise) for
+    /// the state coordinates `variables` of `robot`, the other joints at `template`.
+    pub fn new(
+        robot: &Robot,
+        collider: &RobotCollider,
+        variables: &[usize],
+        template: &[f64],
+    ) -> Option<Self> {
+        if collider
+            .shapes()
+            .iter()
+            .any(|s| s.shape.as_ball().is_none())
+        {
+            return None;
+        }
+        let kinematics = SimdKinematics::new(robot, variables, template);
+        let mut links = Vec::new();
+        let mut spheres = Vec::new();
+        let mut index = vec![usize::MAX; robot.links().len()];
+        for link in 0..robot.links().len() {
+            let shapes = collider.link_shapes(link);
+            if shapes.is_empty() {
+                continue;
+            }
+            let start = spheres.len();
+            let mut frame = 0;
+            for s in shapes {
+                let c = s.local.translation;
+                let (f, c) = kinematics.in_frame(link, [c.x, c.y, c.z].map(f64::from));
+                frame = f;
+                let r = s.shape.as_ball().map_or(s.radius, |b| b.radius);
+                spheres.push(Sphere { c, r });
+            }
+            index[link] = links.len();
+            links.push(SphereLink {
+                link,
+                frame,
+                bound: bounding(&spheres[start..]),
+                spheres: start..spheres.len(),
+            });
+        }
+        let pairs = collider
+            .self_pairs()
+            .iter()
+            .map(|&(a, b)| (index[a], index[b]))
+            .collect();
+        Some(Self {
+            kinematics,
+            links,
+            spheres,
+            pairs,
+        })
+    }
+
+    /// The same model with every sphere's radius grown by `margin` (shrunk when
+    /// negative, never below zero): a padded model, or a tolerance band in tests.
+    pub fn inflated(&self, margin: f32) -> Self {
+        let grow = |s: &Sphere| Sphere {
+            c: s.c,
+            r: (s.r + margin).max(0.0),
+        };
+        let mut out = self.clone();
+        out.spheres = self.spheres.iter().map(grow).collect();
+        for l in &mut out.links {
+            l.bound = grow(&l.bound);
+        }
+        out
+    }
+
+    /// The kinematics.
+    pub fn kinematics(&self) -> &SimdKinematics {
+        &self.kinematics
+    }
+
+    /// Number of collision spheres.
+    pub fn sphere_count(&self) -> usize {
+        self.spheres.len()
+    }
+
+    /// Number of link pairs checked for self-collision.
+    pub fn pair_count(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// Whether the robot at state `q` (a lane value per state coordinate) touches an
+    /// obstacle of `scene` or itself, in at least one lane.
+    #[inline]
+    pub fn collides<T: Lanes>(
+        &self,
+        scene: &SphereScene,
+        q: &[T],
+        scratch: &mut SphereScratch<T>,
+    ) -> bool {
+        self.kinematics.forward(q, &mut scratch.frames);
+        let frames = &scratch.frames;
+        scratch.bounds.clear();
+        for l in &self.links {
+            let f = &frames[l.frame];
+            let [x, y, z] = f.apply(l.bound.c);
+            scratch.bounds.push([x, y, z]);
+            let r = T::splat(l.bound.r);
+            for p in scene.near(x, y, z, r) {
+                if p.hits(x, y, z, r)
+                    && self.spheres[l.spheres.clone()].iter().any(|s| {
+                        let [x, y, z] = f.apply(s.c);
+                        p.hits(x, y, z, T::splat(s.r))
+                    })
+                {
+                    return true;
+                }
+            }
+        }
+        self.self_collides(&scratch.frames, &scratch.bounds)
+    }
+
+    fn self_collides<T: Lanes>(&self, frames: &[LanePose<T>], bounds: &[[T; 3]]) -> bool {
+        let apart = |a: [T; 3], b: [T; 3], reach: f32| {
+            let (dx, dy, dz) = (a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+            !(dx * dx + dy * dy + dz * dz).any_le(T::splat(reach * reach))
+        };
+        for &(a, b) in &self.pairs {
+            let (la, lb) = (&self.links[a], &self.links[b]);
+            if apart(bounds[a], bounds[b], la.bound.r + lb.bound.r) {
+                continue;
+            }
+            let (fa, fb) = (&frames[la.frame], &frames[lb.frame]);
+            for sa in &self.spheres[la.spheres.clone()] {
+                let ca = fa.apply(sa.c);
+                if apart(ca, bounds[b], sa.r + lb.bound.r) {
+                    continue;
+                }
+                for sb in &self.spheres[lb.spheres.clone()] {
+                    if !apart(ca, fb.apply(sb.c), sa.r + sb.r) {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// The links with spheres, as indices into [`Robot::links`].
+    pub fn links(&self) -> impl Iterator<Item = usize> + '_ {
+        self.links.iter().map(|l| l.link)
+    }
+}
+
+/// A sphere around `spheres` (the mean of the centres, out to the farthest surface).
+fn bounding(spheres: &[Sphere]) -> Sphere {
+    let n = spheres.len().max(1) as f32;
+    let mut c = [0.0f32; 3];
+    for s in spheres {
+        for k in 0..3 {
+            c[k] += s.c[k] / n;
+        }
+    }
+    let r = spheres
+        .iter()
+        .map(|s| {
+            let d: f32 = (0..3).map(|k| (s.c[k] - c[k]).powi(2)).sum();
+            d.sqrt() + s.r
+        })
+        .fold(0.0f32, f32::max);
+    // A hair of slack so that rounding never makes the bound tighter than its spheres.
+    Sphere {
+        c,
+        r: r * (1.0 + 1e-5) + 1e-6,
+    }
+}

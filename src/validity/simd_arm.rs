@@ -1,0 +1,210 @@
+//! [`SimdArm`]: the SIMD sphere path of an arm (state checks on one `f32` configuration,
+//! motion checks with the segment's states spread over eight lanes), and [`RakeMotion`],
+//! the motion validator that uses it.
+
+use super::{MotionValidity, StateValidity};
+use crate::collision::{SphereScene, World};
+use crate::robot::{RobotCollider, SphereArm, SphereScratch};
+use crate::space::{Arm, ArmState, ByEmbedding, StateSpace, wrap_pi};
+use std::cell::RefCell;
+use std::sync::Arc;
+use wide::f32x8;
+
+/// Lanes of a motion-check batch.
+const LANES: usize = 8;
+
+thread_local! {
+    static ONE: RefCell<(Vec<f32>, SphereScratch<f32>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
+    static EIGHT: RefCell<(Vec<f32x8>, SphereScratch<f32x8>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
+}
+
+/// The sphere model of an arm among a world of primitives, checked in `f32` SIMD.
+///
+/// Built only when it applies ([`SimdArm::new`] is `None` otherwise): the collider's
+/// shapes are all spheres (the `spheres` model) and every obstacle is a sphere, box,
+/// cylinder or capsule. It answers what [`RobotCollider::first_contact`] answers for the
+/// same spheres, up to `f32` rounding at contact (kinematics in `f32` instead of `f64`).
+#[derive(Clone, Debug)]
+pub struct SimdArm {
+    arm: Arc<Arm>,
+    model: SphereArm,
+    scene: SphereScene,
+}
+
+impl SimdArm {
+    /// The SIMD path of `arm` with `collider`'s spheres among `world`.
+    pub fn new(arm: Arc<Arm>, collider: &RobotCollider, world: &World) -> Option<Self> {
+        let scene = SphereScene::from_world(world)?;
+        let variables = arm.group().variables(arm.robot());
+        let model = SphereArm::new(arm.robot(), collider, &variables, arm.template())?;
+        Some(Self { arm, model, scene })
+    }
+
+    /// The same path with every robot sphere's radius grown by `margin` (see
+    /// [`SphereArm::inflated`]).
+    pub fn inflated(&self, margin: f32) -> Self {
+        Self {
+            arm: self.arm.clone(),
+            model: self.model.inflated(margin),
+            scene: self.scene.clone(),
+        }
+    }
+
+    /// The sphere model.
+    pub fn model(&self) -> &SphereArm {
+        &self.model
+    }
+
+    /// The obstacles as primitives.
+    pub fn scene(&self) -> &SphereScene {
+        &self.scene
+    }
+
+    /// Whether the robot at `state` touches nothing (joint limits are not checked).
+    pub fn state_free(&self, state: &[f64]) -> bool {
+        ONE.with(|cell| {
+            let mut guard = cell.borrow_mut();
+            let (q, scratch) = &mut *guard;
+            q.clear();
+            q.extend(state.iter().map(|&x| x as f32));
+            !self.model.collides(&self.scene, q, scratch)
+        })
+    }
+
+    /// Whether the robot touches nothing at any of `states` (up to eight at once; a
+    /// short batch repeats its last state).
+    ///
+    /// # Panics
+    /// When `states` is empty or holds more than eight states.
+    pub fn states_free(&self, states: &[&[f64]]) -> bool {
+        assert!((1..=LANES).contains(&states.len()), "1 to 8 states");
+        EIGHT.with(|cell| {
+            let mut guard = cell.borrow_mut();
+            let (q, scratch) = &mut *guard;
+            q.clear();
+            for d in 0..self.model.kinematics().dimension() {
+                let lane = |l: usize| states[l.min(states.len() - 1)][d] as f32;
+                q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
+            }
+            !self.model.collides(&self.scene, q, scratch)
+        })
+    }
+
+    /// Whether the states `a + (i / segments)(b − a)` for `i = 1 … segments − 1` (the
+    /// arm's interpolation: the short way round for continuous joints, clamped into the
+    /// limits otherwise) touch nothing — VAMP's *rake*: eight states evenly spread over
+    /// the segment are checked together, then the rake steps back by one state, so a
+    /// collision anywhere is found after few batches.
+    pub fn interior_free(&self, a: &[f64], b: &[f64], segments: usize) -> bool {
+        let inner = segments.saturating_sub(1);
+        if inner == 0 {
+            return true;
+        }
+        let arm = &self.arm;
+        let dims = a.len().min(b.len());
+        let deltas: Vec<f64> = (0..dims)
+            .map(|i| {
+                let d = b[i] - a[i];
+                if arm.wraps()[i] { wrap_pi(d) } else { d }
+            })
+            .collect();
+        let batches = inner.div_ceil(LANES);
+        EIGHT.with(|cell| {
+            let mut guard = cell.borrow_mut();
+            let (q, scratch) = &mut *guard;
+            for k in 0..batches {
+                q.clear();
+                for d in 0..dims {
+                    let [lo, hi] = arm.bounds()[d];
+                    let lane = |l: usize| {
+                        // Lane `l` of batch `k` checks state `(l + 1)·batches − k`.
+                        let i = ((l + 1) * batches - k).min(inner);
+                        let x = a[d] + (i as f64 / segments as f64) * deltas[d];
+                        let x = if arm.wraps()[d] {
+                            wrap_pi(x)
+                        } else {
+                            x.clamp(lo, hi)
+                        };
+                        x as f32
+                    };
+                    q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
+                }
+                if self.model.collides(&self.scene, q, scratch) {
+                    return false;
+                }
+            }
+            true
+        })
+    }
+}
+
+/// Discrete motion checks of an arm on its [`SimdArm`]: the segment's end state through
+/// the problem's state validity (limits, then the SIMD state check), the states between
+/// at the resolution in SIMD batches ([`SimdArm::interior_free`]) — the same states
+/// [`MotionValidator`](super::MotionValidator) checks one by one.
+#[derive(Clone, Debug)]
+pub struct RakeMotion {
+    simd: Arc<SimdArm>,
+    resolution: f64,
+}
+
+impl RakeMotion {
+    /// Checks at least every `resolution` (space distance units) on `simd`.
+    pub fn new(simd: Arc<SimdArm>, resolution: f64) -> Self {
+        Self { simd, resolution }
+    }
+
+    fn check_segment(
+        &self,
+        distance: f64,
+        validity: &dyn StateValidity<ArmState>,
+        a: &ArmState,
+        b: &ArmState,
+    ) -> bool {
+        if !validity.is_valid(b) {
+            return false;
+        }
+        let segments = (distance / self.resolution).ceil() as usize;
+        self.simd.interior_free(a, b, segments)
+    }
+}
+
+impl MotionValidity<Arm> for RakeMotion {
+    fn check(
+        &self,
+        space: &Arm,
+        validity: &dyn StateValidity<ArmState>,
+        a: &ArmState,
+        b: &ArmState,
+    ) -> bool {
+        self.check_segment(space.distance(a, b), validity, a, b)
+    }
+
+    fn resolution(&self) -> f64 {
+        self.resolution
+    }
+
+    fn name(&self) -> &'static str {
+        "discrete"
+    }
+}
+
+impl MotionValidity<ByEmbedding<Arm>> for RakeMotion {
+    fn check(
+        &self,
+        space: &ByEmbedding<Arm>,
+        validity: &dyn StateValidity<ArmState>,
+        a: &ArmState,
+        b: &ArmState,
+    ) -> bool {
+        self.check_segment(space.distance(a, b), validity, a, b)
+    }
+
+    fn resolution(&self) -> f64 {
+        self.resolution
+    }
+
+    fn name(&self) -> &'static str {
+        "discrete"
+    }
+}
