@@ -40,6 +40,13 @@ pub trait Lanes:
     fn any_le(self, other: Self) -> bool;
     /// The largest lane.
     fn lane_max(self) -> f32;
+    /// Sine and cosine of every value of `x`, into `sin` and `cos` (as long as `x`).
+    #[inline(always)]
+    fn sin_cos_all(x: &[Self], sin: &mut [Self], cos: &mut [Self]) {
+        for ((x, s), c) in x.iter().zip(sin).zip(cos) {
+            (*s, *c) = x.sin_cos();
+        }
+    }
     /// `self · a + b`, lane-wise (fused where the target has FMA).
     #[inline(always)]
     fn mul_add(self, a: Self, b: Self) -> Self {
@@ -58,6 +65,18 @@ impl Lanes for f32 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         f32::sin_cos(self)
+    }
+
+    /// Eight angles per SIMD sine–cosine: cheaper than one library call per angle.
+    #[inline(always)]
+    fn sin_cos_all(x: &[Self], sin: &mut [Self], cos: &mut [Self]) {
+        for ((x, s), c) in x.chunks(8).zip(sin.chunks_mut(8)).zip(cos.chunks_mut(8)) {
+            let mut lanes = [0.0f32; 8];
+            lanes[..x.len()].copy_from_slice(x);
+            let (vs, vc) = f32x8::from(lanes).sin_cos();
+            s.copy_from_slice(&vs.to_array()[..x.len()]);
+            c.copy_from_slice(&vc.to_array()[..x.len()]);
+        }
     }
 
     #[inline(always)]

@@ -181,17 +181,17 @@ impl SphereScene {
     /// The primitives a sphere at `(x, y, z)` of radius `r` may touch in some lane: those
     /// no farther from the origin than the sphere reaches.
     #[inline(always)]
-    pub fn near<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> &[Primitive] {
-        let reach = ((x * x + y * y + z * z).sqrt() + r).lane_max();
-        let n = self.primitives.partition_point(|p| p.min_distance <= reach);
-        &self.primitives[..n]
+    pub fn near<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> impl Iterator<Item = &Primitive> {
+        let reach = (x * x + y * y + z * z).sqrt() + r;
+        self.primitives
+            .iter()
+            .take_while(move |p| T::splat(p.min_distance).any_le(reach))
     }
 
     /// The world index of the first obstacle the sphere touches in some lane.
     #[inline]
     pub fn first_hit<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> Option<usize> {
         self.near(x, y, z, r)
-            .iter()
             .find(|p| p.hits(x, y, z, r))
             .map(|p| p.obstacle)
     }

@@ -143,7 +143,19 @@ impl SimdKinematics {
     ///
     /// # Panics
     /// When `template` is not one value per movable joint or a variable is out of range.
+    /// Also when the group moves more than [`MAX_JOINTS`] joints (see
+    /// [`SimdKinematics::try_new`]).
     pub fn new(robot: &Robot, variables: &[usize], template: &[f64]) -> Self {
+        Self::try_new(robot, variables, template)
+            .unwrap_or_else(|| panic!("at most {MAX_JOINTS} moving joints"))
+    }
+
+    /// [`SimdKinematics::new`], or `None` when the group moves more than [`MAX_JOINTS`]
+    /// joints.
+    ///
+    /// # Panics
+    /// When `template` is not one value per movable joint or a variable is out of range.
+    pub fn try_new(robot: &Robot, variables: &[usize], template: &[f64]) -> Option<Self> {
         assert_eq!(
             template.len(),
             robot.dof(),
@@ -189,15 +201,18 @@ impl SimdKinematics {
                 }
             });
         }
+        if joints.len() > MAX_JOINTS {
+            return None;
+        }
         let links = anchors
             .into_iter()
             .map(|a| a.unwrap_or((0, Isometry3::identity())))
             .collect();
-        Self {
+        Some(Self {
             joints,
             links,
             dimension: variables.len(),
-        }
+        })
     }
 
     /// Number of state coordinates.
@@ -234,21 +249,30 @@ impl SimdKinematics {
     #[inline]
     pub fn forward<T: Lanes>(&self, q: &[T], frames: &mut Vec<LanePose<T>>) {
         assert!(q.len() >= self.dimension, "a value per state coordinate");
+        // Every joint's angle first: their sines and cosines in one go.
+        let n = self.joints.len();
+        let zero = T::splat(0.0);
+        let mut theta = [zero; MAX_JOINTS];
+        let mut sin = [zero; MAX_JOINTS];
+        let mut cos = [zero; MAX_JOINTS];
+        for (k, j) in self.joints.iter().enumerate() {
+            theta[k] = q[j.state].mul_add(T::splat(j.multiplier), T::splat(j.offset));
+        }
+        T::sin_cos_all(&theta[..n], &mut sin[..n], &mut cos[..n]);
         frames.clear();
         frames.push(LanePose::identity());
-        for j in &self.joints {
+        for (k, j) in self.joints.iter().enumerate() {
             let mut p = if j.parent == 0 {
                 LanePose::splat(&j.before)
             } else {
                 frames[j.parent].then(&j.before)
             };
-            let theta = q[j.state].mul_add(T::splat(j.multiplier), T::splat(j.offset));
             if j.prismatic {
                 for i in 0..3 {
-                    p.t[i] = p.r[3 * i + 2].mul_add(theta, p.t[i]);
+                    p.t[i] = p.r[3 * i + 2].mul_add(theta[k], p.t[i]);
                 }
             } else {
-                let (s, c) = theta.sin_cos();
+                let (s, c) = (sin[k], cos[k]);
                 for i in 0..3 {
                     let (x, y) = (p.r[3 * i], p.r[3 * i + 1]);
                     p.r[3 * i] = c.mul_add(x, s * y);
@@ -259,6 +283,10 @@ impl SimdKinematics {
         }
     }
 }
+
+/// The most moving joints a [`SimdKinematics`] takes (a planning group of a real arm has
+/// fewer than 20).
+pub const MAX_JOINTS: usize = 16;
 
 /// A rotation taking `z` to the unit vector `axis`.
 fn z_to(axis: &Vector3<f64>) -> UnitQuaternion<f64> {

@@ -32,6 +32,8 @@ struct SphereLink {
 pub struct SphereScratch<T> {
     frames: Vec<LanePose<T>>,
     bounds: Vec<[T; 3]>,
+    centers: Vec<[T; 3]>,
+    placed: Vec<bool>,
 }
 
 impl<T> SphereScratch<T> {
@@ -40,6 +42,8 @@ impl<T> SphereScratch<T> {
         Self {
             frames: Vec::new(),
             bounds: Vec::new(),
+            centers: Vec::new(),
+            placed: Vec::new(),
         }
     }
 }
@@ -79,7 +83,7 @@ impl SphereArm {
         {
             return None;
         }
-        let kinematics = SimdKinematics::new(robot, variables, template);
+        let kinematics = SimdKinematics::try_new(robot, variables, template)?;
         let mut links = Vec::new();
         let mut spheres = Vec::new();
         let mut index = vec![usize::MAX; robot.links().len()];
@@ -158,45 +162,92 @@ impl SphereArm {
         scratch: &mut SphereScratch<T>,
     ) -> bool {
         self.kinematics.forward(q, &mut scratch.frames);
-        let frames = &scratch.frames;
-        scratch.bounds.clear();
-        for l in &self.links {
+        let SphereScratch {
+            frames,
+            bounds,
+            centers,
+            placed,
+        } = scratch;
+        bounds.clear();
+        placed.clear();
+        placed.resize(self.links.len(), false);
+        centers.resize(self.spheres.len(), [T::splat(0.0); 3]);
+        for (k, l) in self.links.iter().enumerate() {
             let f = &frames[l.frame];
             let [x, y, z] = f.apply(l.bound.c);
-            scratch.bounds.push([x, y, z]);
+            bounds.push([x, y, z]);
             let r = T::splat(l.bound.r);
             for p in scene.near(x, y, z, r) {
-                if p.hits(x, y, z, r)
-                    && self.spheres[l.spheres.clone()].iter().any(|s| {
-                        let [x, y, z] = f.apply(s.c);
-                        p.hits(x, y, z, T::splat(s.r))
-                    })
-                {
+                if !p.hits(x, y, z, r) {
+                    continue;
+                }
+                self.place(k, frames, centers, placed);
+                let hit = self.spheres[l.spheres.clone()]
+                    .iter()
+                    .zip(&centers[l.spheres.clone()])
+                    .any(|(s, &[x, y, z])| p.hits(x, y, z, T::splat(s.r)));
+                if hit {
                     return true;
                 }
             }
         }
-        self.self_collides(&scratch.frames, &scratch.bounds)
+        self.self_collides(frames, bounds, centers, placed)
     }
 
-    fn self_collides<T: Lanes>(&self, frames: &[LanePose<T>], bounds: &[[T; 3]]) -> bool {
-        let apart = |a: [T; 3], b: [T; 3], reach: f32| {
+    /// The world centres of link `k`'s spheres into `centers`, once per query.
+    #[inline(always)]
+    fn place<T: Lanes>(
+        &self,
+        k: usize,
+        frames: &[LanePose<T>],
+        centers: &mut [[T; 3]],
+        placed: &mut [bool],
+    ) {
+        if placed[k] {
+            return;
+        }
+        placed[k] = true;
+        let l = &self.links[k];
+        let f = &frames[l.frame];
+        for (s, c) in self.spheres[l.spheres.clone()]
+            .iter()
+            .zip(&mut centers[l.spheres.clone()])
+        {
+            *c = f.apply(s.c);
+        }
+    }
+
+    fn self_collides<T: Lanes>(
+        &self,
+        frames: &[LanePose<T>],
+        bounds: &[[T; 3]],
+        centers: &mut [[T; 3]],
+        placed: &mut [bool],
+    ) -> bool {
+        #[inline(always)]
+        fn apart<T: Lanes>(a: [T; 3], b: [T; 3], reach: f32) -> bool {
             let (dx, dy, dz) = (a[0] - b[0], a[1] - b[1], a[2] - b[2]);
             !(dx * dx + dy * dy + dz * dz).any_le(T::splat(reach * reach))
-        };
+        }
         for &(a, b) in &self.pairs {
             let (la, lb) = (&self.links[a], &self.links[b]);
             if apart(bounds[a], bounds[b], la.bound.r + lb.bound.r) {
                 continue;
             }
-            let (fa, fb) = (&frames[la.frame], &frames[lb.frame]);
-            for sa in &self.spheres[la.spheres.clone()] {
-                let ca = fa.apply(sa.c);
+            self.place(a, frames, centers, placed);
+            self.place(b, frames, centers, placed);
+            for (sa, &ca) in self.spheres[la.spheres.clone()]
+                .iter()
+                .zip(&centers[la.spheres.clone()])
+            {
                 if apart(ca, bounds[b], sa.r + lb.bound.r) {
                     continue;
                 }
-                for sb in &self.spheres[lb.spheres.clone()] {
-                    if !apart(ca, fb.apply(sb.c), sa.r + sb.r) {
+                for (sb, &cb) in self.spheres[lb.spheres.clone()]
+                    .iter()
+                    .zip(&centers[lb.spheres.clone()])
+                {
+                    if !apart(ca, cb, sa.r + sb.r) {
                         return true;
                     }
                 }

@@ -113,21 +113,25 @@ impl SimdArm {
             let mut guard = cell.borrow_mut();
             let (q, scratch) = &mut *guard;
             for k in 0..batches {
+                // Lane `l` of batch `k` checks state `(l + 1)·batches − k`.
+                let index = |l: usize| ((l + 1) * batches - k).min(inner);
+                let t = f32x8::from(std::array::from_fn::<f32, LANES, _>(|l| {
+                    (index(l) as f64 / segments as f64) as f32
+                }));
                 q.clear();
                 for d in 0..dims {
-                    let [lo, hi] = arm.bounds()[d];
-                    let lane = |l: usize| {
-                        // Lane `l` of batch `k` checks state `(l + 1)·batches − k`.
-                        let i = ((l + 1) * batches - k).min(inner);
-                        let x = a[d] + (i as f64 / segments as f64) * deltas[d];
-                        let x = if arm.wraps()[d] {
-                            wrap_pi(x)
-                        } else {
-                            x.clamp(lo, hi)
+                    if arm.wraps()[d] {
+                        let lane = |l: usize| {
+                            let x = a[d] + (index(l) as f64 / segments as f64) * deltas[d];
+                            wrap_pi(x) as f32
                         };
-                        x as f32
-                    };
-                    q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
+                        q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
+                    } else {
+                        let [lo, hi] = arm.bounds()[d];
+                        let x =
+                            t.mul_add(f32x8::splat(deltas[d] as f32), f32x8::splat(a[d] as f32));
+                        q.push(x.max(f32x8::splat(lo as f32)).min(f32x8::splat(hi as f32)));
+                    }
                 }
                 if self.model.collides(&self.scene, q, scratch) {
                     return false;
