@@ -50,6 +50,21 @@ pub enum Error {
         /// The space kind.
         space: String,
     },
+    /// A joint value of a start or goal lies beyond its limits by more than
+    /// [`JOINT_TOLERANCE`](crate::io::JOINT_TOLERANCE).
+    #[error("{what} joint {joint:?} at {value} is outside its limits [{lower}, {upper}]")]
+    JointOutOfLimits {
+        /// Which state (e.g. "start").
+        what: String,
+        /// The joint's name.
+        joint: String,
+        /// The value given.
+        value: f64,
+        /// The joint's lower limit.
+        lower: f64,
+        /// The joint's upper limit.
+        upper: f64,
+    },
     /// A start or goal state is in collision.
     #[error("{what} {state:?} is in collision with {obstacle}")]
     InCollision {

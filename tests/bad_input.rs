@@ -96,6 +96,54 @@ fn scene(kind: &str, dims: &str, position: &str) -> String {
         .replace("{position}", position)
 }
 
+/// A two-link arm whose joints' limits are written ±3.14159 (as some shipped URDFs do),
+/// for the problem `ARM`.
+const STICK_URDF: &str = r#"<robot name="stick">
+  <link name="base"/>
+  <link name="upper"><collision><origin xyz="0.25 0 0"/>
+    <geometry><box size="0.5 0.05 0.05"/></geometry></collision></link>
+  <link name="lower"><collision><origin xyz="0.2 0 0"/>
+    <geometry><box size="0.4 0.05 0.05"/></geometry></collision></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/>
+    <axis xyz="0 0 1"/><limit lower="-3.14159" upper="3.14159" effort="1" velocity="1"/></joint>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="lower"/>
+    <origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+</robot>"#;
+
+/// An SRDF for `STICK_URDF` with `{link}` in a disabled pair.
+const STICK_SRDF: &str = r#"<robot name="stick">
+  <group name="arm"><chain base_link="base" tip_link="lower"/></group>
+  <disable_collisions link1="upper" link2="{link}" reason="Adjacent"/>
+</robot>"#;
+
+/// The stick arm from shoulder at `{start}` to 0 in an empty world.
+const ARM: &str = r#"name = "stick"
+[space]
+kind = "arm"
+[robot]
+urdf = "stick.urdf"
+srdf = "stick.srdf"
+group = "arm"
+[query]
+start = [{start}, 0.5]
+goal = [0.0, -0.5]
+[planner]
+max_failures = 20
+time_limit = 2.0
+"#;
+
+fn arm(start: &str, link: &str) -> Vec<(&'static str, Vec<u8>)> {
+    vec![
+        ("problem.toml", ARM.replace("{start}", start).into_bytes()),
+        ("stick.urdf", STICK_URDF.as_bytes().to_vec()),
+        (
+            "stick.srdf",
+            STICK_SRDF.replace("{link}", link).into_bytes(),
+        ),
+    ]
+}
+
 struct Case {
     name: &'static str,
     /// Files written to the case's folder: (name, contents).
@@ -149,6 +197,15 @@ fn cases() -> Vec<Case> {
         case("negative count", problem(plane("max_failures = 200", "max_failures = -1")), 3,
              &["problem.toml", "max_failures"]),
         case("empty file", problem(String::new()), 3, &["problem.toml", "missing field `name`"]),
+        // Robot files as real robots ship them: ±π against limits of ±3.14159 is clamped
+        // with a warning naming the joint, 1e-3 beyond a limit is an error naming the
+        // joint, its value and its limits, an SRDF entry naming no link is a warning.
+        case("a start 2.65e-6 beyond a joint limit is clamped", arm("3.141592653589793", "lower"), 0,
+             &["warning:", "start joint \"shoulder\"", "clamped to 3.14159"]),
+        case("a start 1e-3 beyond a joint limit", arm("3.14259", "lower"), 3,
+             &["start joint \"shoulder\" at 3.14259", "[-3.14159, 3.14159]"]),
+        case("an SRDF entry naming an unknown link", arm("1.0", "lowr"), 0,
+             &["warning:", "disable_collisions", "\"lowr\""]),
         case("missing query", problem(plane("[query]\nstart = [1.0, 5.0]\ngoal = [9.0, 5.0]\n", "")), 3,
              &["missing field `query`"]),
         case("not UTF-8", vec![("problem.toml", b"name = \"\xff\"".to_vec())], 3,

@@ -78,6 +78,11 @@ impl ArmModel {
         self.name
     }
 
+    /// Warnings from building the collision model (SRDF entries naming unknown links).
+    pub(super) fn notes(&self) -> &[String] {
+        self.collider.notes()
+    }
+
     /// The joint space of `group`, the other joints held at `template`.
     pub(super) fn space(
         &self,

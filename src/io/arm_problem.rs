@@ -168,13 +168,15 @@ impl ArmRobot {
         let req = load_moveit_request(request)?;
         let name = group.or(req.group_name.as_deref());
         let group = self.group(name, None)?;
-        let query = query_from_request(&self.robot, &group, &req).map_err(|e| match e {
+        let mut query = query_from_request(&self.robot, &group, &req).map_err(|e| match e {
             Error::InvalidProblem { message } => Error::Parse {
                 path: request.to_path_buf(),
                 message,
             },
             other => other,
         })?;
+        let mut warnings = self.model.notes().to_vec();
+        warnings.extend(query.fit_to_limits(&self.robot, &group)?);
         let problem_name = request
             .file_stem()
             .map_or_else(|| "moveit".to_string(), |s| s.to_string_lossy().into());
@@ -200,7 +202,7 @@ impl ArmRobot {
             expect: Default::default(),
             path: None,
             scene,
-            warnings: Vec::new(),
+            warnings,
         })
     }
 
@@ -302,6 +304,7 @@ pub(super) fn build_arm(
     file: ProblemFile,
     base: &Path,
     obstacles: Vec<PlacedShape>,
+    warnings: &mut Vec<String>,
 ) -> Result<Problem<ByEmbedding<Arm>>> {
     if file.planner.motion == MotionCheck::Continuous {
         return Err(invalid(
@@ -329,13 +332,15 @@ pub(super) fn build_arm(
             ))
         })?;
     }
-    let query = ArmQuery::from_file(
+    let mut query = ArmQuery::from_file(
         &robot.robot,
         &group,
         &spec.hold,
         &file.query.start,
         &file.query.goal,
     )?;
+    warnings.extend(robot.model.notes().iter().cloned());
+    warnings.extend(query.fit_to_limits(&robot.robot, &group)?);
     // The world's mesh obstacles are relative to the problem file.
     let world_base = base.to_path_buf();
     let world = Arc::new(World::from_specs(&obstacles, &world_base)?);

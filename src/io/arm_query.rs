@@ -19,7 +19,48 @@ pub struct ArmQuery {
     pub goal: Vec<f64>,
 }
 
+/// How far (rad or m) a start or goal value may lie outside its joint's limits and be
+/// clamped onto them with a warning, as MoveIt accepts states within a small tolerance
+/// of the bounds (URDF limits of ±3.14159 with states at ±π are 2.65e-6 out).
+pub const JOINT_TOLERANCE: f64 = 1e-5;
+
 impl ArmQuery {
+    /// Clamp the start and goal values within [`JOINT_TOLERANCE`] outside their joint's
+    /// limits onto the limits, one warning per value naming the joint; a value farther
+    /// out is an [`Error::JointOutOfLimits`](crate::Error::JointOutOfLimits).
+    pub fn fit_to_limits(&mut self, robot: &Robot, group: &ArmGroup) -> Result<Vec<String>> {
+        let mut warnings = Vec::new();
+        for (what, values) in [("start", &mut self.start), ("goal", &mut self.goal)] {
+            for (value, &j) in values.iter_mut().zip(&group.joints) {
+                let joint = &robot.joints()[j];
+                let Some(l) = joint.limits else { continue };
+                let x = *value;
+                if !x.is_finite() || (l.lower..=l.upper).contains(&x) {
+                    continue;
+                }
+                let bound = x.clamp(l.lower, l.upper);
+                if (x - bound).abs() > JOINT_TOLERANCE {
+                    return Err(crate::Error::JointOutOfLimits {
+                        what: what.into(),
+                        joint: joint.name.clone(),
+                        value: x,
+                        lower: l.lower,
+                        upper: l.upper,
+                    });
+                }
+                warnings.push(format!(
+                    "{what} joint {:?} at {x} is {:.3e} outside its limits [{}, {}] (within the tolerance {JOINT_TOLERANCE}); clamped to {bound}",
+                    joint.name,
+                    (x - bound).abs(),
+                    l.lower,
+                    l.upper
+                ));
+                *value = bound;
+            }
+        }
+        Ok(warnings)
+    }
+
     /// The query of a problem file: `start` and `goal` over the group, `hold` the values
     /// of movable joints outside it (the others at 0, clamped into their limits).
     pub fn from_file(

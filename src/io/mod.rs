@@ -14,7 +14,7 @@ mod scene;
 
 pub use arm_model::MODEL_NAMES;
 pub use arm_problem::{ArmRobot, RobotFiles};
-pub use arm_query::{ArmQuery, query_from_request};
+pub use arm_query::{ArmQuery, JOINT_TOLERANCE, query_from_request};
 pub(crate) use atomic::read_text;
 pub use atomic::{AtomicFile, write_atomic};
 pub use json::{load_json, parse_json};

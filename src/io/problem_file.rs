@@ -367,7 +367,7 @@ fn build(file: ProblemFile, base: &Path, warnings: &mut Vec<String>) -> Result<A
             ));
         }
         let obstacles = rigid_obstacles(&file, base, warnings)?;
-        return super::arm_problem::build_arm(file, base, obstacles).map(AnyProblem::Arm);
+        return super::arm_problem::build_arm(file, base, obstacles, warnings).map(AnyProblem::Arm);
     }
     if let Some(key) = file.robot.arm_keys().first() {
         return Err(invalid(format!(

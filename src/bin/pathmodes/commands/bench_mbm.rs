@@ -157,7 +157,11 @@ fn run_one(
         Ok(loaded) => loaded,
         // A start or goal in collision or out of bounds is a result; a file that cannot
         // be read or parsed stops the benchmark.
-        Err(e @ (pathmodes::Error::InCollision { .. } | pathmodes::Error::OutOfBounds { .. })) => {
+        Err(
+            e @ (pathmodes::Error::InCollision { .. }
+            | pathmodes::Error::OutOfBounds { .. }
+            | pathmodes::Error::JointOutOfLimits { .. }),
+        ) => {
             result.error = Some(e.to_string());
             return Ok(result);
         }
