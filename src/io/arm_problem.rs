@@ -12,7 +12,7 @@ use crate::io::AnyProblem;
 use crate::problem::{MotionCheck, PlannerParams, Problem};
 use crate::robot::{ArmGroup, Robot, Srdf};
 use crate::space::{Arm, ByEmbedding, StateSpace};
-use crate::validity::ArmValidity;
+use crate::validity::{ArmValidity, RakeMotion};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -168,13 +168,15 @@ impl ArmRobot {
         let req = load_moveit_request(request)?;
         let name = group.or(req.group_name.as_deref());
         let group = self.group(name, None)?;
-        let query = query_from_request(&self.robot, &group, &req).map_err(|e| match e {
+        let mut query = query_from_request(&self.robot, &group, &req).map_err(|e| match e {
             Error::InvalidProblem { message } => Error::Parse {
                 path: request.to_path_buf(),
                 message,
             },
             other => other,
         })?;
+        let mut warnings = self.model.notes().to_vec();
+        warnings.extend(query.fit_to_limits(&self.robot, &group)?);
         let problem_name = request
             .file_stem()
             .map_or_else(|| "moveit".to_string(), |s| s.to_string_lossy().into());
@@ -200,7 +202,7 @@ impl ArmRobot {
             expect: Default::default(),
             path: None,
             scene,
-            warnings: Vec::new(),
+            warnings,
         })
     }
 
@@ -225,8 +227,29 @@ impl ArmRobot {
         let goal = space
             .state_from_coordinates(&query.goal)
             .map_err(|e| rename(e, "goal"))?;
-        Problem::new(name, space, validity, start, goal, params)
+        arm_problem(name, space, validity, start, goal, params)
     }
+}
+
+/// The problem, its motions checked on the SIMD sphere path when its states are
+/// ([`RakeMotion`]; the same states at the same resolution as the default validator).
+fn arm_problem(
+    name: impl Into<String>,
+    space: ByEmbedding<Arm>,
+    validity: ArmValidity,
+    start: Vec<f64>,
+    goal: Vec<f64>,
+    params: PlannerParams,
+) -> Result<Problem<ByEmbedding<Arm>>> {
+    let simd = validity.simd().cloned();
+    let problem = Problem::new(name, space, validity, start, goal, params)?;
+    Ok(match simd {
+        Some(simd) => {
+            let resolution = problem.motion.resolution();
+            problem.with_motion(RakeMotion::new(simd, resolution))
+        }
+        None => problem,
+    })
 }
 
 fn rename(e: Error, what: &str) -> Error {
@@ -281,6 +304,7 @@ pub(super) fn build_arm(
     file: ProblemFile,
     base: &Path,
     obstacles: Vec<PlacedShape>,
+    warnings: &mut Vec<String>,
 ) -> Result<Problem<ByEmbedding<Arm>>> {
     if file.planner.motion == MotionCheck::Continuous {
         return Err(invalid(
@@ -308,13 +332,15 @@ pub(super) fn build_arm(
             ))
         })?;
     }
-    let query = ArmQuery::from_file(
+    let mut query = ArmQuery::from_file(
         &robot.robot,
         &group,
         &spec.hold,
         &file.query.start,
         &file.query.goal,
     )?;
+    warnings.extend(robot.model.notes().iter().cloned());
+    warnings.extend(query.fit_to_limits(&robot.robot, &group)?);
     // The world's mesh obstacles are relative to the problem file.
     let world_base = base.to_path_buf();
     let world = Arc::new(World::from_specs(&obstacles, &world_base)?);
@@ -328,7 +354,7 @@ pub(super) fn build_arm(
     let goal = space
         .state_from_coordinates(&query.goal)
         .map_err(|e| rename(e, "query.goal"))?;
-    Problem::new(file.name, space, validity, start, goal, file.planner)
+    arm_problem(file.name, space, validity, start, goal, file.planner)
 }
 
 /// The names of the joints an arm state's coordinates are positions of.
