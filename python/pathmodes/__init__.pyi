@@ -2,7 +2,7 @@
 
 from collections.abc import Callable, Mapping, Sequence
 from os import PathLike
-from typing import Any, Literal
+from typing import Any, Literal, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -19,6 +19,39 @@ def load_problem(path: str | PathLike[str]) -> Problem:
     when the file cannot be read. The loader's warnings (what `pathmodes run` prints as
     "warning: ...") are issued as UserWarning.
     """
+
+def parse_problem(text: str, origin: str | PathLike[str] = "<text>") -> Problem:
+    """A problem from the text of a problem file (TOML), as `load_problem` reads a file.
+
+    `origin` names the text in error messages, and its folder is where the files the
+    problem names (meshes, scenes) are looked for.
+    """
+
+class InvalidStateError(ValueError):
+    """A start or goal state out of bounds or in collision."""
+
+class Robot:
+    """A robot arm (URDF, SRDF, collision model) loaded once to make many problems."""
+
+    @staticmethod
+    def find_in(
+        folder: str | PathLike[str],
+        model: Literal["convex-parts", "convex", "exact", "spheres"] | None = None,
+    ) -> Robot:
+        """The robot of a folder: its URDF (`*.urdf`, not `*_spherized.urdf`) and SRDF,
+        as `pathmodes bench mbm --robot folder` finds them."""
+    def moveit_problem(
+        self,
+        scene: str | PathLike[str],
+        request: str | PathLike[str],
+        group: str | None = None,
+    ) -> Problem:
+        """The problem of a MoveIt planning scene and motion-plan request; a start or
+        goal out of bounds or in collision raises InvalidStateError."""
+    @property
+    def urdf(self) -> PathLike[str]: ...
+    @property
+    def model(self) -> str: ...
 
 class Problem:
     """A planning problem: a space, a validity checker, start, goal and planner parameters."""
@@ -124,19 +157,36 @@ class ModeSet:
     @property
     def classes(self) -> dict[str, Any] | None:
         """Summary of the labels: {"distinct", "shared", "unlabelled"}, or None."""
-    def to_json(self, path: str | PathLike[str]) -> None:
-        """Write the result in the format of `pathmodes run --json` (atomically)."""
+    @overload
+    def to_json(self, path: str | PathLike[str]) -> None: ...
+    @overload
+    def to_json(self, path: None = None) -> str: ...
+    def to_json(self, path: str | PathLike[str] | None = None) -> str | None:
+        """Write the result in the format of `pathmodes run --json` (atomically); without
+        a path, return that text."""
+    @staticmethod
+    def from_json(text: str) -> ModeSet:
+        """A result from the JSON of `pathmodes run --json` (or `to_json()`), read back
+        bit for bit. Raises ValueError for other text."""
     def to_mcap(self, path: str | PathLike[str]) -> None:
         """Write the result as MCAP, as `pathmodes run --mcap` does (the problem, one
         message per mode, a Foxglove scene, joint trajectories for arms)."""
     def __len__(self) -> int: ...
 
+PathEntry = tuple[str, int | None, npt.NDArray[np.float64] | list[list[float]] | str]
+
+def read_path_database(path: str | PathLike[str]) -> list[PathEntry]:
+    """The entries of a path database (JSON lines or MCAP), as `pathmodes compress`
+    reads it: `(source, line, states)`, states an array of shape (n, width), a list of
+    lists when ragged, or the reason (str) the entry is not a path record."""
+
 def compress(
-    paths: Sequence[npt.ArrayLike], problem: Problem
+    paths: Sequence[npt.ArrayLike | PathEntry], problem: Problem
 ) -> Compression:
     """Compress recorded paths (arrays of shape (n, dimension), states in the space's
-    coordinates) into the modes of `problem`, as `pathmodes compress` does. Invalid
-    paths are skipped and listed in `Compression.invalid`. The GIL is released."""
+    coordinates, or entries of `read_path_database`) into the modes of `problem`, as
+    `pathmodes compress` does. Invalid paths are skipped and listed in
+    `Compression.invalid`. The GIL is released."""
 
 class Compression:
     """The result of `compress`."""
@@ -163,8 +213,16 @@ class Compression:
     @property
     def mode_set(self) -> ModeSet:
         """The modes as a ModeSet (no roadmap)."""
-    def to_json(self, path: str | PathLike[str]) -> None:
-        """Write the format of `pathmodes compress --json`."""
+    @overload
+    def to_json(self, path: str | PathLike[str]) -> None: ...
+    @overload
+    def to_json(self, path: None = None) -> str: ...
+    def to_json(self, path: str | PathLike[str] | None = None) -> str | None:
+        """Write the format of `pathmodes compress --json`; without a path, return it."""
+    @staticmethod
+    def from_json(text: str, problem: Problem | None = None) -> Compression:
+        """A compression from the JSON of `pathmodes compress --json`, read back bit for
+        bit (`problem`, if given, is drawn by `to_mcap`)."""
     def to_mcap(self, path: str | PathLike[str]) -> None:
         """Write what `pathmodes compress --mcap` writes."""
     def __len__(self) -> int: ...

@@ -4,41 +4,37 @@
 use crate::errors::{to_py_err, value_error};
 use crate::mode_set::{Mode, ModeSet};
 use crate::problem::Problem;
-use numpy::{AllowTypeChange, PyArrayLike2};
+use numpy::ndarray::Array2;
+use numpy::{AllowTypeChange, IntoPyArray, PyArrayLike2};
 use pathmodes::io::RecordedPath;
 use pathmodes::modes::{CompressOptions, compress as compress_paths};
 use pathmodes::optimize::Simplifier;
 use pathmodes::with_problem;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyString, PyTuple};
 use std::path::PathBuf;
 
 /// Compress recorded paths into the modes of `problem`.
 ///
 /// `paths` is a sequence of arrays of shape (n, dimension of the space), states in the
-/// space's coordinates (anything numpy.asarray turns into float64 works). Each path is
-/// checked against the problem, optimized, and joined to the mode it converges to;
-/// paths that are invalid (in collision, out of bounds, wrong width) are skipped and
-/// listed in `invalid`. The same as `pathmodes compress` on a JSON-lines file of these
-/// paths. The GIL is released while compressing.
+/// space's coordinates (anything numpy.asarray turns into float64 works), or of the
+/// entries `read_path_database` returns (which keep their sources and line numbers, and
+/// the reason an entry is not a path record). Each path is checked against the problem,
+/// optimized, and joined to the mode it converges to; paths that are invalid (in
+/// collision, out of bounds, wrong width) are skipped and listed in `invalid`. The same
+/// as `pathmodes compress` on a JSON-lines file of these paths. The GIL is released while
+/// compressing.
 #[pyfunction]
 pub fn compress(
     py: Python<'_>,
-    paths: Vec<PyArrayLike2<'_, f64, AllowTypeChange>>,
+    paths: Vec<Bound<'_, PyAny>>,
     problem: &Problem,
 ) -> PyResult<Compression> {
     let recorded: Vec<RecordedPath> = paths
         .iter()
         .enumerate()
-        .map(|(i, array)| {
-            let array = array.as_array();
-            RecordedPath {
-                source: format!("paths[{i}]"),
-                line: None,
-                states: Ok(array.rows().into_iter().map(|r| r.to_vec()).collect()),
-            }
-        })
-        .collect();
+        .map(|(i, item)| recorded_path(i, item))
+        .collect::<PyResult<_>>()?;
     let options = CompressOptions::default();
     let any = problem.any();
     let result = py.detach(
@@ -50,6 +46,83 @@ pub fn compress(
     let mut set = result.to_mode_set();
     set.scene = problem.scene().cloned();
     Ok(Compression { inner: result, set })
+}
+
+/// One item of `compress`'s `paths`: an entry of `read_path_database` (a tuple `(source,
+/// line, states or reason)`), or an array of states named `paths[i]`.
+fn recorded_path(i: usize, item: &Bound<'_, PyAny>) -> PyResult<RecordedPath> {
+    if let Ok(entry) = item.cast::<PyTuple>()
+        && entry.len() == 3
+        && entry.get_item(0)?.is_instance_of::<PyString>()
+    {
+        let body = entry.get_item(2)?;
+        let states = match body.extract::<String>() {
+            Ok(reason) => Err(reason),
+            Err(_) => Ok(states_of(&body)?),
+        };
+        return Ok(RecordedPath {
+            source: entry.get_item(0)?.extract()?,
+            line: entry.get_item(1)?.extract()?,
+            states,
+        });
+    }
+    Ok(RecordedPath {
+        source: format!("paths[{i}]"),
+        line: None,
+        states: Ok(states_of(item)?),
+    })
+}
+
+/// The rows of a 2-D array-like; a ragged list of lists (which a database line can
+/// hold, and the check then reports) as it is.
+fn states_of(item: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<f64>>> {
+    match item.extract::<PyArrayLike2<'_, f64, AllowTypeChange>>() {
+        Ok(array) => Ok(array
+            .as_array()
+            .rows()
+            .into_iter()
+            .map(|r| r.to_vec())
+            .collect()),
+        Err(error) => item.extract::<Vec<Vec<f64>>>().map_err(|_| error),
+    }
+}
+
+/// Read a path database as `pathmodes compress` does: JSON lines (`{"states": [[...],
+/// ...]}` per line, blank lines skipped) or an MCAP file written by pathmodes (its
+/// modes). Returns its entries in input order, each a tuple `(source, line, states)`:
+/// `source` is "line 12" (or "mode 3" of an MCAP file, whose `line` is None) and
+/// `states` a float64 array of shape (n, width), or a list of lists when the rows are
+/// ragged, or the reason (a str) the entry is not a path record. `compress` takes these
+/// entries as they are, so that its result names lines as the command line's does.
+#[pyfunction]
+pub fn read_path_database<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+) -> PyResult<Vec<Bound<'py, PyTuple>>> {
+    let entries = py
+        .detach(|| pathmodes::io::read_path_database(&path))
+        .map_err(to_py_err)?;
+    entries
+        .into_iter()
+        .map(|entry| {
+            let body: Bound<'py, PyAny> = match entry.states {
+                Err(reason) => PyString::new(py, &reason).into_any(),
+                Ok(states) => {
+                    let width = states.first().map_or(0, Vec::len);
+                    if states.iter().all(|s| s.len() == width) {
+                        let flat: Vec<f64> = states.into_iter().flatten().collect();
+                        Array2::from_shape_vec((flat.len().checked_div(width).unwrap_or(0), width), flat)
+                            .map_err(|e| value_error(format!("{}: {e}", entry.source)))?
+                            .into_pyarray(py)
+                            .into_any()
+                    } else {
+                        states.into_pyobject(py)?.into_any()
+                    }
+                }
+            };
+            (entry.source, entry.line, body).into_pyobject(py)
+        })
+        .collect()
 }
 
 /// The result of `compress`: the modes, which mode each input path went to, and the paths
@@ -130,11 +203,31 @@ impl Compression {
         }
     }
 
-    /// Write the compression as JSON (the format of `pathmodes compress --json`).
-    fn to_json(&self, path: PathBuf) -> PyResult<()> {
+    /// Write the compression as JSON (the format of `pathmodes compress --json`);
+    /// without a path, return that text instead.
+    #[pyo3(signature = (path = None))]
+    fn to_json(&self, path: Option<PathBuf>) -> PyResult<Option<String>> {
         let text = serde_json::to_string(&self.inner)
             .map_err(|e| value_error(format!("cannot serialize the compression: {e}")))?;
-        pathmodes::io::write_atomic(&path, text.as_bytes()).map_err(to_py_err)
+        match path {
+            Some(path) => pathmodes::io::write_atomic(&path, text.as_bytes())
+                .map(|()| None)
+                .map_err(to_py_err),
+            None => Ok(Some(text)),
+        }
+    }
+
+    /// A compression from the JSON of `pathmodes compress --json` (or `to_json()`), read
+    /// back exactly; `problem`, when given, is drawn in its `to_mcap` export. Raises
+    /// ValueError when the text is not such a compression.
+    #[staticmethod]
+    #[pyo3(signature = (text, problem = None))]
+    fn from_json(text: &str, problem: Option<&Problem>) -> PyResult<Compression> {
+        let inner: pathmodes::modes::Compression = serde_json::from_str(text)
+            .map_err(|e| value_error(format!("not a pathmodes compression: {e}")))?;
+        let mut set = inner.to_mode_set();
+        set.scene = problem.and_then(|p| p.scene().cloned());
+        Ok(Compression { inner, set })
     }
 
     /// Write the modes as MCAP (what `pathmodes compress --mcap` writes).

@@ -11,6 +11,7 @@ mod custom;
 mod errors;
 mod mode_set;
 mod problem;
+mod robot;
 mod run;
 
 use pyo3::prelude::*;
@@ -22,14 +23,20 @@ mod _pathmodes {
     use pyo3::prelude::*;
 
     #[pymodule_export]
-    use super::compress::{Compression, compress};
+    use super::compress::{Compression, compress, read_path_database};
     #[pymodule_export]
     use super::mode_set::{Mode, ModeSet};
     #[pymodule_export]
-    use super::problem::{Problem, load_problem};
+    use super::problem::{Problem, load_problem, parse_problem};
+    #[pymodule_export]
+    use super::robot::Robot;
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        m.add(
+            "InvalidStateError",
+            m.py().get_type::<super::errors::InvalidStateError>(),
+        )?;
         m.add("__version__", env!("CARGO_PKG_VERSION"))
     }
 }

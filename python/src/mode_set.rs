@@ -1,6 +1,6 @@
 //! `ModeSet` and `Mode`: the result of a run, with paths as numpy arrays.
 
-use crate::errors::to_py_err;
+use crate::errors::{to_py_err, value_error};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
 use pathmodes::io::write_atomic;
@@ -97,15 +97,32 @@ impl ModeSet {
     }
 
     /// Write the result as JSON (the format of `pathmodes run --json`), replacing the
-    /// file atomically. Raises OSError when the file cannot be written.
-    fn to_json(&self, path: PathBuf) -> PyResult<()> {
+    /// file atomically; without a path, return that text instead. Raises OSError when
+    /// the file cannot be written.
+    #[pyo3(signature = (path = None))]
+    fn to_json(&self, path: Option<PathBuf>) -> PyResult<Option<String>> {
         let text = serde_json::to_string_pretty(&self.inner).map_err(|e| {
             to_py_err(pathmodes::Error::Serialize {
                 what: "the result".into(),
                 message: e.to_string(),
             })
         })?;
-        write_atomic(&path, text.as_bytes()).map_err(to_py_err)
+        match path {
+            Some(path) => write_atomic(&path, text.as_bytes())
+                .map(|()| None)
+                .map_err(to_py_err),
+            None => Ok(Some(text)),
+        }
+    }
+
+    /// The result in the JSON of `pathmodes run --json` (a file's text, or what
+    /// `to_json()` returns), read back exactly: floats are parsed to the same bits they
+    /// were written from. Raises ValueError when the text is not such a result.
+    #[staticmethod]
+    fn from_json(text: &str) -> PyResult<ModeSet> {
+        let inner = serde_json::from_str(text)
+            .map_err(|e| value_error(format!("not a pathmodes result: {e}")))?;
+        Ok(ModeSet { inner })
     }
 
     /// A summary of the modes' class labels, as in the JSON: {"distinct": number of

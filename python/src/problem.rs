@@ -37,6 +37,27 @@ pub struct Problem {
 #[pyfunction]
 pub fn load_problem(py: Python<'_>, path: PathBuf) -> PyResult<Problem> {
     let loaded = pathmodes::io::load_problem(&path).map_err(to_py_err)?;
+    from_loaded(py, loaded)
+}
+
+/// A problem from the text of a problem file (TOML), as `load_problem` reads a file:
+/// what travels to a worker on another machine instead of a path it may not have.
+///
+/// `origin` names the text in error messages (`origin: ...`), and its folder is where
+/// files the problem names (meshes, scenes) are looked for, as they would be beside a
+/// problem file at `origin`.
+#[pyfunction]
+#[pyo3(signature = (text, origin = "<text>".into()))]
+pub fn parse_problem(py: Python<'_>, text: &str, origin: PathBuf) -> PyResult<Problem> {
+    let loaded = pathmodes::io::parse_problem(text, &origin).map_err(to_py_err)?;
+    from_loaded(py, loaded)
+}
+
+/// The Python problem of a loaded problem file; its warnings become UserWarnings.
+pub(crate) fn from_loaded(
+    py: Python<'_>,
+    loaded: pathmodes::io::LoadedProblem,
+) -> PyResult<Problem> {
     for warning in &loaded.warnings {
         let message = std::ffi::CString::new(warning.replace('\0', " "))?;
         PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)?;
