@@ -16,9 +16,10 @@ results as the JSON of `pathmodes run --json` and `pathmodes compress --json`, w
 `client=None` starts a local cluster (one single-threaded worker process per core) for
 the call and stops it afterwards; pass a `distributed.Client` to use a running cluster.
 
-The command line (`python -m pathmodes.distributed --help`) runs `bench-mbm` (the
-problems of `pathmodes bench mbm`, writing its JSON) and `compress` (writing the JSON of
-`pathmodes compress`) on a cluster.
+The command line (`python -m pathmodes.distributed --help`) runs `run` (problems × seeds,
+one `pathmodes run --json` file each), `bench-mbm` (the problems of `pathmodes bench
+mbm`, writing its JSON) and `compress` (writing the JSON of `pathmodes compress`) on a
+cluster.
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ __all__ = [
     "local_client",
     "map_problems",
     "problem_source",
+    "worker_peak_memory",
 ]
 
 # Each task's planner threads (rayon) in a worker the local cluster starts: one per
@@ -479,6 +481,19 @@ def print_mbm_table(report: dict[str, Any]) -> None:
         )
 
 
+def _peak_rss() -> int:
+    """This process's peak resident set size in bytes (Linux and macOS)."""
+    import resource
+
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak if sys.platform == "darwin" else peak * 1024
+
+
+def worker_peak_memory(client: Any) -> dict[str, int]:
+    """Each worker process's peak resident memory so far, in bytes, by address."""
+    return client.run(_peak_rss)
+
+
 # ---------------------------------------------------------------------------------------
 # The command line.
 
@@ -516,6 +531,16 @@ def _parser() -> argparse.ArgumentParser:
     mbm.add_argument("--seed", type=int, default=1, help="seed of every run (default 1)")
     mbm.add_argument("--json", type=Path, help="write the report as JSON to this file")
 
+    run = commands.add_parser(
+        "run", parents=[cluster],
+        help="problems × seeds, one task each (writes what `pathmodes run --json` writes)",
+    )
+    run.add_argument("problems", nargs="+", type=Path, help="problem files (TOML)")
+    run.add_argument("--seeds", default="1", type=_seeds,
+                     help="seeds: 1-10, or 1,2,5 (default 1)")
+    run.add_argument("--out", required=True, type=Path,
+                     help="folder for one <problem>-seed<N>.json per run")
+
     comp = commands.add_parser(
         "compress", parents=[cluster],
         help="`pathmodes compress` in shards on a cluster (writes the same JSON)",
@@ -525,6 +550,15 @@ def _parser() -> argparse.ArgumentParser:
     comp.add_argument("--shards", type=int, default=8, help="contiguous shards (default 8)")
     comp.add_argument("--json", type=Path, help="write the compression as JSON")
     return parser
+
+
+def _seeds(text: str) -> list[int]:
+    """`1-10` or `1,2,5` (or both: `1-3,7`)."""
+    seeds = []
+    for part in text.split(","):
+        first, _, last = part.partition("-")
+        seeds.extend(range(int(first), int(last or first) + 1))
+    return seeds
 
 
 @contextlib.contextmanager
@@ -551,6 +585,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                 print_mbm_table(report)
                 if args.json:
                     args.json.write_text(json.dumps(report, indent=2))
+            elif args.command == "run":
+                sets = map_problems(args.problems, args.seeds, client=client)
+                args.out.mkdir(parents=True, exist_ok=True)
+                for k, result in enumerate(sets):
+                    problem = args.problems[k // len(args.seeds)]
+                    result.to_json(args.out / f"{problem.stem}-seed{result.seed}.json")
+                print(f"{len(sets)} runs written to {args.out}")
             else:
                 result = compress_distributed(
                     args.paths, args.problem, shards=args.shards, client=client
@@ -559,6 +600,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                     f"{result.paths} paths, {result.valid} valid, {len(result)} modes, "
                     f"{result.time_s:.2f} s"
                 )
+                for address, peak in sorted(worker_peak_memory(client).items()):
+                    print(f"worker {address}: peak memory {peak / 1e6:.0f} MB", file=sys.stderr)
                 if args.json:
                     result.to_json(args.json)
     except (OSError, ValueError, RuntimeError) as error:

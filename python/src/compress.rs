@@ -110,8 +110,9 @@ pub fn read_path_database<'py>(
                 Ok(states) => {
                     let width = states.first().map_or(0, Vec::len);
                     if states.iter().all(|s| s.len() == width) {
+                        let rows = states.len();
                         let flat: Vec<f64> = states.into_iter().flatten().collect();
-                        Array2::from_shape_vec((flat.len().checked_div(width).unwrap_or(0), width), flat)
+                        Array2::from_shape_vec((rows, width), flat)
                             .map_err(|e| value_error(format!("{}: {e}", entry.source)))?
                             .into_pyarray(py)
                             .into_any()
