@@ -71,7 +71,7 @@ def local_client(workers: int | None = None, threads_per_worker: int = 1) -> Ite
         n_workers=workers,
         threads_per_worker=threads_per_worker,
         processes=True,
-        dashboard_address=None,
+        dashboard_address=":0",  # any free port: never a clash with another cluster
         env={_THREADS_ENV: str(threads_per_worker)},
     )
     with cluster, distributed.Client(cluster) as client:
@@ -184,6 +184,40 @@ def _compress_task(text: str, origin: str, packed: tuple[list, list, Any]) -> st
     return pathmodes.compress(_unpack(packed), problem).to_json()
 
 
+# The first bytes of an MCAP file (which a path database may be instead of JSON lines).
+_MCAP_MAGIC = b"\x89MCAP0\r\n"
+
+
+def split_lines(data: bytes, shards: int) -> list[tuple[int, bytes]]:
+    """JSON-lines bytes cut into at most `shards` contiguous chunks of whole lines, of
+    about equal size: `(first line number, chunk)`, in input order, none empty."""
+    chunks, begin, line = [], 0, 1
+    for k in range(1, shards + 1):
+        end = len(data) if k == shards else data.find(b"\n", len(data) * k // shards) + 1
+        if end <= begin:  # no newline after the cut: the rest is one chunk
+            end = len(data) if end == 0 else begin
+        if end > begin:
+            chunks.append((line, data[begin:end]))
+            line += data.count(b"\n", begin, end)
+            begin = end
+    return chunks
+
+
+def _compress_lines_task(text: str, origin: str, first_line: int, chunk: bytes) -> str:
+    """On a worker: a chunk of a JSON-lines database, read by the library's own reader
+    (so that it parses as `pathmodes compress` parses the file) with its lines numbered
+    as in the whole file, compressed; the JSON of `compress`."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="pathmodes-shard-") as scratch:
+        file = Path(scratch) / "shard.jsonl"
+        file.write_bytes(chunk)
+        entries = pathmodes.read_path_database(file)
+    shift = first_line - 1
+    entries = [(f"line {line + shift}", line + shift, body) for _, line, body in entries]
+    return pathmodes.compress(entries, pathmodes.parse_problem(text, origin)).to_json()
+
+
 def shard_bounds(count: int, shards: int) -> list[tuple[int, int]]:
     """`shards` contiguous ranges of `count` entries in input order, as equal as can be
     (the first ranges one longer); never an empty range unless `count` is 0."""
@@ -206,9 +240,10 @@ def compress_distributed(
     """Compress a path database in `shards` contiguous shards in parallel, then merge
     the shards' modes: a Compression like `compress`'s of the whole database.
 
-    `paths` is a database file (JSON lines or MCAP, read here as `pathmodes compress`
-    reads it) or a sequence of arrays or `read_path_database` entries; `problem` a
-    problem file or TOML text. Each shard is compressed on a worker; the shards' modes
+    `paths` is a database file (JSON lines, cut here into chunks of whole lines that the
+    workers parse as `pathmodes compress` parses the file; or MCAP, read here) or a
+    sequence of arrays or `read_path_database` entries; `problem` a problem file or TOML
+    text. Each shard is compressed on a worker; the shards' modes
     are then compressed again (in shard order) into the final modes, and each path's
     membership is composed: path → its shard's mode → the final mode.
 
@@ -221,15 +256,32 @@ def compress_distributed(
     shard modes the merge joined; `time_s` is the wall-clock time of the whole call."""
     started = time.perf_counter()
     text, origin = problem_source(problem)
-    entries = _entries(paths)
-    bounds = shard_bounds(len(entries), shards)
+    data = None
+    if isinstance(paths, (str, os.PathLike)):
+        data = Path(paths).read_bytes()
+        if data.startswith(_MCAP_MAGIC):
+            data = None  # its modes are few: read here, sent as arrays
     with _client_or_local(client) as c:
-        # Shards go straight to the workers, not through the task graph.
-        scattered = c.scatter([_pack(entries[b:e]) for b, e in bounds], hash=False)
-        futures = [
-            c.submit(_compress_task, text, origin, shard, pure=False)
-            for shard in scattered
-        ]
+        # Shards go straight to the workers, not through the task graph. A JSON-lines
+        # file goes as its text, parsed on the workers in parallel; anything else as
+        # arrays in one buffer per shard.
+        if data is not None:
+            chunks = split_lines(data, shards)
+            del data
+            scattered = c.scatter([chunk for _, chunk in chunks], hash=False)
+            futures = [
+                c.submit(_compress_lines_task, text, origin, line, shard, pure=False)
+                for (line, _), shard in zip(chunks, scattered, strict=True)
+            ]
+        else:
+            entries = _entries(paths)
+            bounds = shard_bounds(len(entries), shards)
+            scattered = c.scatter([_pack(entries[b:e]) for b, e in bounds], hash=False)
+            del entries
+            futures = [
+                c.submit(_compress_task, text, origin, shard, pure=False)
+                for shard in scattered
+            ]
         parts = [json.loads(t) for t in c.gather(futures)]
         merge_entries = [
             (f"shard {s} mode {k}", None, mode["states"])
@@ -241,8 +293,8 @@ def compress_distributed(
         )
     membership: list[int | None] = []
     invalid = []
-    offset = 0
-    for (begin, _end), part in zip(bounds, parts, strict=True):
+    offset = begin = 0
+    for part in parts:
         for local in part["membership"]:
             if local is None:
                 membership.append(None)
@@ -257,16 +309,17 @@ def compress_distributed(
         for bad in part["invalid"]:
             invalid.append({**bad, "index": bad["index"] + begin})
         offset += len(part["modes"])
+        begin += part["paths"]
     members = [0] * len(merged["modes"])
     for k in membership:
         if k is not None:
             members[k] += 1
-    valid = len(entries) - len(invalid)
+    valid = begin - len(invalid)
     result = {
         "problem": merged["problem"],
         "space": merged["space"],
         "seed": merged["seed"],
-        "paths": len(entries),
+        "paths": begin,
         "valid": valid,
         "invalid_count": len(invalid),
         "modes": merged["modes"],

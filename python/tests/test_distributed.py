@@ -22,6 +22,7 @@ from pathmodes.distributed import (
     local_client,
     map_problems,
     shard_bounds,
+    split_lines,
 )
 
 PAPER_SURFACES = ["sphere", "torus", "mobius", "klein"]
@@ -89,6 +90,16 @@ def test_shards_are_contiguous_and_cover_the_input():
     assert shard_bounds(10, 4) == [(0, 3), (3, 6), (6, 8), (8, 10)]
     assert shard_bounds(3, 8) == [(0, 1), (1, 2), (2, 3)]
     assert shard_bounds(0, 8) == [(0, 0)]
+
+
+def test_lines_are_cut_into_whole_numbered_chunks():
+    data = b"aaaa\nbb\n\ncccccc\nd\n"
+    chunks = split_lines(data, 3)
+    assert b"".join(c for _, c in chunks) == data
+    assert all(c.endswith(b"\n") for _, c in chunks)
+    assert chunks == [(1, b"aaaa\nbb\n"), (3, b"\ncccccc\n"), (5, b"d\n")]
+    assert split_lines(b"one line, no newline", 4) == [(1, b"one line, no newline")]
+    assert split_lines(b"", 2) == []
 
 
 def two_disc_database(count: int, seed: int):
