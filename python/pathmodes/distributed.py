@@ -9,8 +9,8 @@ compressed in shards.
 The engine is Dask's `distributed` (pip install "pathmodes[distributed]"): it is pure
 Python, so a worker needs only `pip install "pathmodes[distributed]"`, and a scheduler
 runs anywhere (`dask scheduler`, `dask worker ADDRESS`). Nothing that crosses the network
-is a Rust object: problems travel as the text of their TOML files, paths as numpy arrays,
-results as the JSON of `pathmodes run --json` and `pathmodes compress --json`, which
+is a Rust object: problems travel as the text of their TOML files, path databases as
+chunks of their JSON lines (or numpy arrays), results as the JSON of `pathmodes run --json` and `pathmodes compress --json`, which
 `ModeSet.from_json` and `Compression.from_json` read back bit for bit.
 
 `client=None` starts a local cluster (one single-threaded worker process per core) for
