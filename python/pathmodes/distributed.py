@@ -7,8 +7,8 @@ compressed in shards.
     20
 
 The engine is Dask's `distributed` (pip install "pathmodes[distributed]"): it is pure
-Python, so a worker needs only `pip install "pathmodes[distributed]"`, and a scheduler
-runs anywhere (`dask scheduler`, `dask worker ADDRESS`). Nothing that crosses the network
+Python, so a worker (and the scheduler, which unpickles the tasks) needs only
+`pip install "pathmodes[distributed]"`: `dask scheduler`, `dask worker ADDRESS`. Nothing that crosses the network
 is a Rust object: problems travel as the text of their TOML files, path databases as
 chunks of their JSON lines (or numpy arrays), results as the JSON of `pathmodes run --json` and `pathmodes compress --json`, which
 `ModeSet.from_json` and `Compression.from_json` read back bit for bit.
