@@ -143,8 +143,8 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
     use rand::SeedableRng;
     const TOLERANCE: f32 = 1e-4;
     for name in ["panda", "ur5"] {
-        let robot = shared_robot(name).expect("the shared robots (../shared/data)");
-        let problems = mbm_problems(name).expect("the MotionBenchMaker problems");
+        let robot = test_robot(name);
+        let problems = mbm_problems(name);
         let collider = Arc::new(robot.collider(CollisionModel::Spheres));
         let mut rng = PlannerRng::seed_from_u64(11);
         let (mut states, mut colliding, mut near, mut segments) = (0, 0, 0, 0);

@@ -204,10 +204,10 @@ def test_read_path_database_entries_compress_as_the_cli(cli, tmp_path):
     assert json.loads(again.to_json()) == ours
 
 
-def shared(relative: str):
-    path = ROOT.parent / "shared" / "data" / relative
+def repo_data(relative: str):
+    path = ROOT / relative
     if not path.exists():
-        pytest.fail(f"{path} is missing: the MotionBenchMaker data and robots must be there")
+        pytest.fail(f"{path} is missing: the repository's robots and MotionBenchMaker problems")
     return path
 
 
@@ -226,7 +226,7 @@ def same_shape(a, b, where="report"):
 
 
 def test_bench_mbm_writes_the_cli_json(client, cli, tmp_path):
-    robot, problems = shared("robots/ur5"), shared("mbm/ur5")
+    robot, problems = repo_data("robots/ur5"), repo_data("benches/mbm/ur5")
     subset = tmp_path / "problems"
     subset.mkdir()
     for scenario in ["box_ur5", "table_pick_ur5"]:
