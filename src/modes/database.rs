@@ -290,9 +290,11 @@ impl<S: StateSpace> ModeDatabase<S> {
                 continue;
             };
             let mode = &self.modes[i];
-            let other = self.modes.par_iter().enumerate().position_first(|(j, m)| {
-                j != i && m.converged && deformable(problem, mode, m)
-            });
+            let other = self
+                .modes
+                .par_iter()
+                .enumerate()
+                .position_first(|(j, m)| j != i && m.converged && deformable(problem, mode, m));
             if let Some(j) = other {
                 self.merges += 1;
                 let drop = if self.modes[i].cost < self.modes[j].cost {

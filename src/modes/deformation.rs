@@ -44,7 +44,7 @@ pub fn deforms_into<S: StateSpace>(
     b: &[S::State],
     step: f64,
 ) -> bool {
-    if a.len() < 2 || b.len() < 2 || !(step > 0.0) {
+    if a.len() < 2 || b.len() < 2 || step.is_nan() || step <= 0.0 {
         return false;
     }
     let space = &problem.space;

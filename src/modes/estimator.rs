@@ -140,8 +140,8 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                             max_vertices: MAX_PAIR_VERTICES,
                         };
                         let db = &database;
-                        let pairs =
-                            roadmap.sweep_pairs(problem, limits, |path| !db.has_class_of(problem, path));
+                        let pairs = roadmap
+                            .sweep_pairs(problem, limits, |path| !db.has_class_of(problem, path));
                         let mut pairs = pairs.into_iter().peekable();
                         let mut stopped = None;
                         while pairs.peek().is_some() {

@@ -356,7 +356,9 @@ impl<S: StateSpace> SparseRoadmap<S> {
         }
         let graph = &self.graph;
         let states = |seq: &[usize]| -> Path<S> {
-            seq.iter().map(|&v| graph[NodeIndex::new(v)].clone()).collect()
+            seq.iter()
+                .map(|&v| graph[NodeIndex::new(v)].clone())
+                .collect()
         };
         let sequences = pair_sequences(
             graph,

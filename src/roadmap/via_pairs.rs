@@ -33,9 +33,14 @@ struct Tree {
 const NONE: u32 = u32::MAX;
 
 /// A `f64` ordered for the heap (distances are finite and non-negative).
-#[derive(PartialEq, PartialOrd)]
+#[derive(PartialEq)]
 struct Key(f64);
 impl Eq for Key {}
+impl PartialOrd for Key {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
 impl Ord for Key {
     fn cmp(&self, other: &Self) -> std::cmp::Ordering {
         self.0.total_cmp(&other.0)
@@ -146,7 +151,7 @@ pub fn pair_sequences<N: Sync>(
                 if redundant {
                     return None;
                 }
-Some((c, a as u32, b as u32))
+                Some((c, a as u32, b as u32))
             })
         })
         .collect();
@@ -165,7 +170,9 @@ Some((c, a as u32, b as u32))
         let mut back = walk(&trees[goal], b);
         back.reverse();
         seq.extend(back.into_iter().skip(1));
-        let simple = seq.iter().all(|&v| !std::mem::replace(&mut on_path[v], true));
+        let simple = seq
+            .iter()
+            .all(|&v| !std::mem::replace(&mut on_path[v], true));
         for &v in &seq {
             on_path[v] = false;
         }

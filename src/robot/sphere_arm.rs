@@ -87,7 +87,7 @@ impl SphereArm {
         let mut links = Vec::new();
         let mut spheres = Vec::new();
         let mut index = vec![usize::MAX; robot.links().len()];
-        for link in 0..robot.links().len() {
+        for (link, slot) in index.iter_mut().enumerate() {
             let shapes = collider.link_shapes(link);
             if shapes.is_empty() {
                 continue;
@@ -101,7 +101,7 @@ impl SphereArm {
                 let r = s.shape.as_ball().map_or(s.radius, |b| b.radius);
                 spheres.push(Sphere { c, r });
             }
-            index[link] = links.len();
+            *slot = links.len();
             links.push(SphereLink {
                 link,
                 frame,
@@ -267,8 +267,8 @@ fn bounding(spheres: &[Sphere]) -> Sphere {
     let n = spheres.len().max(1) as f32;
     let mut c = [0.0f32; 3];
     for s in spheres {
-        for k in 0..3 {
-            c[k] += s.c[k] / n;
+        for (ck, sk) in c.iter_mut().zip(s.c) {
+            *ck += sk / n;
         }
     }
     let r = spheres

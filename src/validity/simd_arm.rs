@@ -82,7 +82,9 @@ impl SimdArm {
             let mut guard = cell.borrow_mut();
             let (q, scratch) = &mut *guard;
             q.clear();
-            for d in 0..self.model.kinematics().dimension() {
+            let dimension = self.model.kinematics().dimension();
+            #[allow(clippy::needless_range_loop)] // `d` indexes every lane's state
+            for d in 0..dimension {
                 let lane = |l: usize| states[l.min(states.len() - 1)][d] as f32;
                 q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
             }

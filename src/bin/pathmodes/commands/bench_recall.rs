@@ -116,7 +116,10 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
             source,
         })?;
         for w in worlds {
-            write_atomic(&dir.join(format!("{}.toml", w.name)), w.to_toml().as_bytes())?;
+            write_atomic(
+                &dir.join(format!("{}.toml", w.name)),
+                w.to_toml().as_bytes(),
+            )?;
         }
     }
     let stop = interrupt::install();
