@@ -211,3 +211,57 @@ fn the_demo_runs_the_run_pipeline_and_writes_its_picture_here() {
     assert_eq!(demo_rows, run_rows, "demo:\n{demo}\nrun:\n{run}");
     assert!(demo_rows.iter().all(|(_, class)| class != "-"), "{demo}");
 }
+
+/// `bench recall` writes its JSON contract, and its worlds as problem files that load.
+#[test]
+fn bench_recall_writes_its_json_contract() {
+    let out = temp("recall.json");
+    let dir = temp("recall-worlds");
+    let o = pathmodes(&[
+        "--quiet",
+        "bench",
+        "recall",
+        "--worlds",
+        "2",
+        "--seeds",
+        "1",
+        "--json",
+        out.to_str().unwrap(),
+        "--save-worlds",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let summary = &v["summary"];
+    for key in [
+        "worlds",
+        "runs",
+        "required",
+        "found",
+        "recall",
+        "false_modes",
+        "median_time_s",
+    ] {
+        assert!(!summary[key].is_null(), "summary.{key} missing: {summary}");
+    }
+    let worlds = v["worlds"].as_array().unwrap();
+    assert_eq!(worlds.len() + v["skipped"].as_array().unwrap().len(), 2);
+    let mut found = 0;
+    for w in worlds {
+        assert!(w["name"].is_string() && w["required"].is_u64());
+        for r in w["runs"].as_array().unwrap() {
+            assert_eq!(r["seed"], 1);
+            found += r["found"].as_u64().unwrap();
+            for key in ["missed", "false_modes", "time_s"] {
+                assert!(!r[key].is_null(), "run.{key} missing: {r}");
+            }
+        }
+    }
+    assert_eq!(summary["found"].as_u64().unwrap(), found);
+    let saved = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(saved, 2);
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        pathmodes::io::load_problem(&entry.unwrap().path()).unwrap();
+    }
+}

@@ -50,9 +50,19 @@ pub fn taut_paths(scene: &Scene, max_length: f64) -> Result<Vec<TautPath>> {
                 .collect()
         })
         .collect();
+    // The shortest visibility-graph distance from every node to the goal: a lower bound
+    // on the rest of any taut path (each is a visibility-graph path), which prunes the
+    // search far more than the straight-line distance does among many polygons.
+    let to_goal = world.distances_to_goal(&visible);
     let mut found: Vec<TautPath> = Vec::new();
     let mut stack = vec![START];
-    world.search(&visible, &mut stack, 0.0, max_length, &mut found, scene)?;
+    let bounds = Bounds {
+        visible: &visible,
+        to_goal: &to_goal,
+        max_length,
+        steps: std::cell::Cell::new(0),
+    };
+    world.search(&bounds, &mut stack, 0.0, &mut found, scene)?;
     found.sort_by(|a, b| a.length.total_cmp(&b.length));
     let mut unique: Vec<TautPath> = Vec::new();
     for p in found {
@@ -67,6 +77,9 @@ const START: usize = 0;
 const GOAL: usize = 1;
 /// Bounds on the search, so that a huge length bound fails instead of running forever.
 const MAX_PATHS: usize = 100_000;
+/// Partial paths the search may extend before it gives up (dense worlds of many polygons
+/// have an exponential number of them below a loose bound).
+const MAX_STEPS: u64 = 20_000_000;
 
 /// A node of the visibility graph: start, goal, or a convex polygon vertex strictly
 /// inside the bounds.
@@ -74,6 +87,15 @@ struct Node {
     at: [f64; 2],
     /// `(polygon, vertex index)` for vertices.
     vertex: Option<(usize, usize)>,
+}
+
+/// What prunes the search: which nodes see each other, the remaining distance to the
+/// goal, the length bound.
+struct Bounds<'a> {
+    visible: &'a [Vec<bool>],
+    to_goal: &'a [f64],
+    max_length: f64,
+    steps: std::cell::Cell<u64>,
 }
 
 struct World {
@@ -154,15 +176,41 @@ impl World {
     }
 
     /// Depth-first search over taut continuations of `stack`, pruned by length.
+    /// Dijkstra from the goal over the visibility graph (dense: O(n²)).
+    fn distances_to_goal(&self, visible: &[Vec<bool>]) -> Vec<f64> {
+        let n = self.nodes.len();
+        let mut d = vec![f64::INFINITY; n];
+        let mut done = vec![false; n];
+        d[GOAL] = 0.0;
+        for _ in 0..n {
+            let Some(u) = (0..n)
+                .filter(|&v| !done[v] && d[v].is_finite())
+                .min_by(|&a, &b| d[a].total_cmp(&d[b]))
+            else {
+                break;
+            };
+            done[u] = true;
+            for v in 0..n {
+                if visible[u][v] {
+                    let nd = d[u] + dist(self.nodes[u].at, self.nodes[v].at);
+                    if nd < d[v] {
+                        d[v] = nd;
+                    }
+                }
+            }
+        }
+        d
+    }
+
     fn search(
         &self,
-        visible: &[Vec<bool>],
+        bounds: &Bounds,
         stack: &mut Vec<usize>,
         length: f64,
-        max_length: f64,
         found: &mut Vec<TautPath>,
         scene: &Scene,
     ) -> Result<()> {
+        let (visible, max_length) = (bounds.visible, bounds.max_length);
         let &here = stack.last().unwrap_or(&START);
         let prev = stack.len().checked_sub(2).map(|i| stack[i]);
         for next in 0..self.nodes.len() {
@@ -171,13 +219,22 @@ impl World {
             }
             let step = dist(self.nodes[here].at, self.nodes[next].at);
             let reach = length + step;
-            if reach + dist(self.nodes[next].at, self.goal) > max_length * (1.0 + 1e-9) {
+            let rest = bounds.to_goal[next].max(dist(self.nodes[next].at, self.goal));
+            if reach + rest > max_length * (1.0 + 1e-9) {
                 continue;
             }
             if let Some(p) = prev
                 && !self.taut(p, here, next)
             {
                 continue;
+            }
+            bounds.steps.set(bounds.steps.get() + 1);
+            if bounds.steps.get() > MAX_STEPS {
+                return Err(Error::InvalidProblem {
+                    message: format!(
+                        "the taut-path ground truth up to length {max_length} needs more than {MAX_STEPS} search steps; use a smaller bound or fewer obstacles"
+                    ),
+                });
             }
             stack.push(next);
             if next == GOAL {
@@ -196,7 +253,7 @@ impl World {
                     });
                 }
             } else {
-                self.search(visible, stack, reach, max_length, found, scene)?;
+                self.search(bounds, stack, reach, found, scene)?;
             }
             stack.pop();
         }

@@ -56,6 +56,9 @@ struct WorldRecord {
 struct Report {
     summary: Summary,
     worlds: Vec<WorldRecord>,
+    /// Extension: worlds left out because their taut-path ground truth exceeded the
+    /// enumerator's limits (dense worlds of many polygons).
+    skipped: Vec<String>,
     /// Extension: the same measures on worlds whose gaps may be narrower than 1 % of the
     /// extent (`--narrow-worlds`), kept apart from the summary.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -86,6 +89,12 @@ pub fn bench_recall(args: BenchRecallArgs, quiet: bool) -> anyhow::Result<()> {
         report.narrow = Some(Box::new(measure(&narrow, &args, quiet)?));
     }
     print_summary("worlds", &report.summary);
+    if !report.skipped.is_empty() {
+        println!(
+            "left out (no ground truth within the enumerator's limits): {}",
+            report.skipped.join(", ")
+        );
+    }
     if let Some(n) = &report.narrow {
         print_summary("narrow worlds", &n.summary);
     }
@@ -149,7 +158,7 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
                     }
                     let (w, seed) = jobs[k];
                     match pool.install(|| run_once(&worlds[w], seed, args, &stop, &bars)) {
-                        Ok(r) => lock(&results)[k] = Some(r),
+                        Ok(r) => lock(&results)[k] = r,
                         Err(e) => {
                             lock(&first_error).get_or_insert(e);
                             return;
@@ -199,6 +208,13 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
             records[w].required_lengths = l.clone();
         }
     }
+    // Worlds whose ground truth could not be enumerated have no runs: reported apart.
+    let skipped: Vec<String> = records
+        .iter()
+        .filter(|w| w.runs.is_empty())
+        .map(|w| w.name.clone())
+        .collect();
+    records.retain(|w| !w.runs.is_empty());
     let runs: Vec<&RunRecord> = records.iter().flat_map(|w| &w.runs).collect();
     let required: usize = runs.iter().map(|r| r.found + r.missed.len()).sum();
     let found: usize = runs.iter().map(|r| r.found).sum();
@@ -207,7 +223,7 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
     let median_time_s = times.get(times.len() / 2).copied().unwrap_or(0.0);
     Ok(Report {
         summary: Summary {
-            worlds: worlds.len(),
+            worlds: records.len(),
             runs: runs.len(),
             required,
             found,
@@ -220,6 +236,7 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
             median_time_s,
         },
         worlds: records,
+        skipped,
         narrow: None,
     })
 }
@@ -230,7 +247,7 @@ fn run_once(
     args: &BenchRecallArgs,
     stop: &Arc<std::sync::atomic::AtomicBool>,
     bars: &Bars,
-) -> anyhow::Result<(usize, RunRecord, Vec<f64>)> {
+) -> anyhow::Result<Option<(usize, RunRecord, Vec<f64>)>> {
     let mut loaded = parse_problem(&world.to_toml(), format!("{}.toml", world.name).as_ref())?;
     let params = loaded.problem.params_mut();
     params.seed = seed;
@@ -241,7 +258,13 @@ fn run_once(
     let mut set = estimate(&loaded.problem, stop, bars);
     set.scene = Some(loaded.scene.clone());
     pathmodes::homotopy::label_modes(&mut set);
-    let report = verify(&set, &loaded.scene, epsilon)?;
+    let report = match verify(&set, &loaded.scene, epsilon) {
+        Ok(report) => report,
+        Err(e) => {
+            bars.println(format!("{} seed {seed}: no ground truth: {e}", world.name));
+            return Ok(None);
+        }
+    };
     let missed: Vec<f64> = report
         .missed_required()
         .iter()
@@ -264,7 +287,7 @@ fn run_once(
             set.termination
         ));
     }
-    Ok((
+    Ok(Some((
         found + missed.len(),
         RunRecord {
             seed,
@@ -281,7 +304,7 @@ fn run_once(
             .filter(|t| t.required)
             .map(|t| t.length)
             .collect(),
-    ))
+    )))
 }
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
