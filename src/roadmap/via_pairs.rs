@@ -208,30 +208,37 @@ fn within(a: &[usize], b: &[usize], r: f64, distance: &impl Fn(usize, usize) -> 
 mod tests {
     use super::*;
 
-    /// A ladder graph: two rails (top and bottom) joined by rungs, with start at the left
-    /// end of the bottom rail and goal at the right end of the top rail... every path is
-    /// one class, but the pair search must still return only simple, non-redundant paths.
+    /// A slalom graph: a 5 × 3 grid with 8-neighbour edges (Euclidean lengths) and the
+    /// nodes (1, 1) and (3, 1) removed (two obstacles on the line from start (0, 1) to goal
+    /// (4, 1)). The zig-zag over the first and under the second is a pair path.
     #[test]
     fn pairs_are_simple_non_redundant_and_separated() {
-        // Square grid 4 × 3 of unit edges, coordinates as node weights.
         let mut g: UnGraph<[f64; 2], f64> = UnGraph::default();
-        let mut id = vec![vec![NodeIndex::new(0); 3]; 4];
+        let mut id = vec![vec![None; 3]; 5];
         for (x, col) in id.iter_mut().enumerate() {
             for (y, slot) in col.iter_mut().enumerate() {
-                *slot = g.add_node([x as f64, y as f64]);
-            }
-        }
-        for x in 0..4 {
-            for y in 0..3 {
-                if x + 1 < 4 {
-                    g.add_edge(id[x][y], id[x + 1][y], 1.0);
-                }
-                if y + 1 < 3 {
-                    g.add_edge(id[x][y], id[x][y + 1], 1.0);
+                if y != 1 || (x != 1 && x != 3) {
+                    *slot = Some(g.add_node([x as f64, y as f64]));
                 }
             }
         }
-        let (s, t) = (id[0][1].index(), id[3][1].index());
+        for x in 0..5i32 {
+            for y in 0..3i32 {
+                for (dx, dy) in [(1, 0), (0, 1), (1, 1), (1, -1)] {
+                    let (u, v) = (x + dx, y + dy);
+                    if !(0..5).contains(&u) || !(0..3).contains(&v) {
+                        continue;
+                    }
+                    if let (Some(a), Some(b)) =
+                        (id[x as usize][y as usize], id[u as usize][v as usize])
+                    {
+                        g.add_edge(a, b, f64::from(dx * dx + dy * dy).sqrt());
+                    }
+                }
+            }
+        }
+        let node = |x: usize, y: usize| id[x][y].expect("a grid node").index();
+        let (s, t) = (node(0, 1), node(4, 1));
         let pos: Vec<[f64; 2]> = g.node_weights().copied().collect();
         let d = |u: usize, v: usize| (pos[u][0] - pos[v][0]).hypot(pos[u][1] - pos[v][1]);
         let limits = PairLimits {
@@ -251,10 +258,14 @@ mod tests {
             sorted.dedup();
             assert_eq!(sorted.len(), seq.len(), "simple: {seq:?}");
             let cost: f64 = seq.windows(2).map(|w| d(w[0], w[1])).sum();
-            assert!(cost <= 2.0 * 3.0 + 1e-9);
-            // Not the straight row through the middle (that is a single-via path).
-            assert!(cost > 3.0 + 1e-9, "{seq:?}");
+            let shortest = 2.0 + 2.0 * 2f64.sqrt();
+            assert!(
+                cost <= 2.0 * shortest + 1e-9 && cost > shortest + 1e-9,
+                "{seq:?}"
+            );
         }
+        let zigzag = |seq: &Vec<usize>| seq.contains(&node(1, 2)) && seq.contains(&node(3, 0));
+        assert!(seqs.iter().any(zigzag), "{seqs:?}");
         // A separation as large as the graph leaves one proposal.
         let wide = PairLimits {
             separation: 10.0,
