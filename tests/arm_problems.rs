@@ -110,7 +110,7 @@ fn bad_arm_problem_files_say_what_is_wrong() {
         ),
         (
             arm6_file("", "", "[0.0, 0.0, 9.0, 0.0, 0.0, 0.0]", BENT),
-            "out of bounds",
+            "start joint \"elbow\" at 9 is outside its limits",
         ),
         (
             arm6_file("", "", UP, BENT).replace("kind = \"arm\"", "kind = \"se3\""),

@@ -218,6 +218,13 @@ fn boundary_distance(p: &[[f64; 2]], q: [f64; 2]) -> f64 {
 fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
     let (d1, d2) = (cross(sub(b, a), sub(c, a)), cross(sub(b, a), sub(d, a)));
     let (d3, d4) = (cross(sub(d, c), sub(a, c)), cross(sub(d, c), sub(b, c)));
+    if d1 == 0.0 && d2 == 0.0 {
+        // Collinear: they meet only if their extents along the line overlap.
+        let axis = sub(b, a);
+        let at = |p: [f64; 2]| (p[0] - a[0]) * axis[0] + (p[1] - a[1]) * axis[1];
+        let (lo, hi) = (at(c).min(at(d)), at(c).max(at(d)));
+        return hi >= 0.0 && lo <= at(b);
+    }
     d1 * d2 <= 0.0 && d3 * d4 <= 0.0
 }
 
