@@ -213,6 +213,7 @@ impl World {
         let (visible, max_length) = (bounds.visible, bounds.max_length);
         let &here = stack.last().unwrap_or(&START);
         let prev = stack.len().checked_sub(2).map(|i| stack[i]);
+        #[allow(clippy::needless_range_loop)] // `next` indexes nodes, bounds and `visible`
         for next in 0..self.nodes.len() {
             if !visible[here][next] || next == START {
                 continue;
