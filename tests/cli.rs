@@ -221,8 +221,10 @@ fn bench_recall_writes_its_json_contract() {
         "--quiet",
         "bench",
         "recall",
+        // World 0 of world seed 1: its ground truth takes milliseconds (world 1 is a
+        // dense one whose enumeration runs into the step limit).
         "--worlds",
-        "2",
+        "1",
         "--seeds",
         "1",
         "--json",
@@ -246,7 +248,7 @@ fn bench_recall_writes_its_json_contract() {
         assert!(!summary[key].is_null(), "summary.{key} missing: {summary}");
     }
     let worlds = v["worlds"].as_array().unwrap();
-    assert_eq!(worlds.len() + v["skipped"].as_array().unwrap().len(), 2);
+    assert_eq!(worlds.len() + v["skipped"].as_array().unwrap().len(), 1);
     let mut found = 0;
     for w in worlds {
         assert!(w["name"].is_string() && w["required"].is_u64());
@@ -260,7 +262,7 @@ fn bench_recall_writes_its_json_contract() {
     }
     assert_eq!(summary["found"].as_u64().unwrap(), found);
     let saved = std::fs::read_dir(&dir).unwrap().count();
-    assert_eq!(saved, 2);
+    assert_eq!(saved, 1);
     for entry in std::fs::read_dir(&dir).unwrap() {
         pathmodes::io::load_problem(&entry.unwrap().path()).unwrap();
     }
