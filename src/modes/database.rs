@@ -61,13 +61,7 @@ fn deformable<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> 
 /// Whether two modes are one: closer than ε (positions of rigid bodies under
 /// [`ModeDistance::Position`], states otherwise), by the problem's equivalence.
 pub(crate) fn equivalent<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
-    let eps = problem.params.epsilon;
-    let kind = problem.params.equivalence;
-    let by_position = problem.params.mode_distance == ModeDistance::Position;
-    match (&a.dense_positions, &b.dense_positions) {
-        (Some(pa), Some(pb)) if by_position => point_hausdorff(pa, pb, kind, eps) < eps,
-        _ => hausdorff(&problem.space, &a.dense, &b.dense, kind, eps) < eps,
-    }
+    within(problem, a, b, problem.params.epsilon)
 }
 
 impl<S: StateSpace> ModeDatabase<S> {
@@ -147,13 +141,7 @@ impl<S: StateSpace> ModeDatabase<S> {
         self.modes[i].update(p, next, self.step, eps_e, n_e);
         let converged_now = self.modes[i].converged && !was;
         if let Some(j) = self.equivalent_to(problem, &self.modes[i], Some(i)) {
-            self.merges += 1;
-            let drop = if self.modes[i].cost < self.modes[j].cost {
-                j
-            } else {
-                i
-            };
-            self.modes.remove(drop);
+            self.merge_pair(i, j);
         }
         if converged_now {
             self.merge_deformable(problem, &[id]);
@@ -270,16 +258,21 @@ impl<S: StateSpace> ModeDatabase<S> {
                 continue;
             };
             if let Some(j) = self.equivalent_to(problem, &self.modes[i], Some(i)) {
-                self.merges += 1;
-                let drop = if self.modes[i].cost < self.modes[j].cost {
-                    j
-                } else {
-                    i
-                };
-                self.modes.remove(drop);
+                self.merge_pair(i, j);
             }
         }
         self.merge_deformable(problem, &newly_converged);
+    }
+
+    /// Merge modes `i` and `j`, known to be one: the costlier is removed.
+    fn merge_pair(&mut self, i: usize, j: usize) {
+        self.merges += 1;
+        let drop = if self.modes[i].cost < self.modes[j].cost {
+            j
+        } else {
+            i
+        };
+        self.modes.remove(drop);
     }
 
     /// Merge each mode of `ids` that is still stored (in order) with the first other
@@ -296,13 +289,7 @@ impl<S: StateSpace> ModeDatabase<S> {
                 .enumerate()
                 .position_first(|(j, m)| j != i && m.converged && deformable(problem, mode, m));
             if let Some(j) = other {
-                self.merges += 1;
-                let drop = if self.modes[i].cost < self.modes[j].cost {
-                    j
-                } else {
-                    i
-                };
-                self.modes.remove(drop);
+                self.merge_pair(i, j);
             }
         }
     }

@@ -138,7 +138,7 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
         .collect();
     let workers = rayon::current_num_threads().clamp(1, jobs.len());
     let next = AtomicUsize::new(0);
-    type Outcome = (usize, RunRecord, Vec<f64>);
+    type Outcome = (RunRecord, Vec<f64>);
     let results: Mutex<Vec<Option<Outcome>>> = Mutex::new((0..jobs.len()).map(|_| None).collect());
     let first_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     std::thread::scope(|scope| {
@@ -181,7 +181,7 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
     let results = results.into_inner().unwrap_or_else(|e| e.into_inner());
     let lengths: Vec<Option<Vec<f64>>> = results
         .iter()
-        .map(|r| r.as_ref().map(|(_, _, l)| l.clone()))
+        .map(|r| r.as_ref().map(|(_, l)| l.clone()))
         .collect();
     let mut records: Vec<WorldRecord> = worlds
         .iter()
@@ -194,7 +194,7 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
         })
         .collect();
     for ((w, _), r) in jobs.iter().zip(results) {
-        if let Some((_, record, _)) = r {
+        if let Some((record, _)) = r {
             records[*w].runs.push(record);
         }
     }
@@ -247,7 +247,7 @@ fn run_once(
     args: &BenchRecallArgs,
     stop: &Arc<std::sync::atomic::AtomicBool>,
     bars: &Bars,
-) -> anyhow::Result<Option<(usize, RunRecord, Vec<f64>)>> {
+) -> anyhow::Result<Option<(RunRecord, Vec<f64>)>> {
     let mut loaded = parse_problem(&world.to_toml(), format!("{}.toml", world.name).as_ref())?;
     let params = loaded.problem.params_mut();
     params.seed = seed;
@@ -288,7 +288,6 @@ fn run_once(
         ));
     }
     Ok(Some((
-        found + missed.len(),
         RunRecord {
             seed,
             found,
