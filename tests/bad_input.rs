@@ -43,6 +43,12 @@ delta_fraction = 0.3
 {extra}
 "#;
 
+/// A closed cube of side 1 around the origin, its triangles wound outward (OBJ).
+const CUBE_OBJ: &str = "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5
+v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5
+f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 4 7 3\nf 4 8 7\nf 1 5 8\nf 1 8 4\nf 2 3 7\nf 2 7 6
+";
+
 /// A rigid body in SE(3) among the obstacles of a MoveIt scene (`scene.yaml`).
 const WITH_SCENE: &str = r#"name = "scene"
 [space]
@@ -327,6 +333,16 @@ fn cases() -> Vec<Case> {
              &["continuous", "se2/se3"]),
         case("missing mesh file", problem(se3(FREE_START, IDENTITY, "").replace("type = \"box\"\nsize = [0.2, 0.2, 0.2]", "type = \"convex_mesh\"\nfile = \"meshes/missing.stl\"")), 4,
              &["missing.stl"]),
+        // A closed mesh is a solid: a start wholly inside it (touching no triangle) is in
+        // collision with it.
+        case("start inside a closed mesh", vec![
+                ("problem.toml", se3("[2.0, 2.0, 0.5, 0.0, 0.0, 0.0, 1.0]", IDENTITY, "")
+                    .replace("type = \"box\"\nname = \"wall\"\nsize = [0.2, 4.0, 1.0]",
+                             "type = \"mesh\"\nname = \"crate\"\nfile = \"cube.obj\"")
+                    .into_bytes()),
+                ("cube.obj", CUBE_OBJ.as_bytes().to_vec()),
+            ], 3,
+             &["start [2.0, 2.0, 0.5", "in collision with", "\"crate\" (mesh)"]),
         // MoveIt scenes.
         case("scene file missing", problem(WITH_SCENE.replace("scene.yaml", "nowhere.yaml")), 4,
              &["nowhere.yaml", "No such file"]),

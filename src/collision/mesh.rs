@@ -78,3 +78,91 @@ pub fn load_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData> {
     }
     Ok(data)
 }
+
+/// Whether a triangle mesh bounds a solid: closed (every edge shared by exactly two
+/// triangles, after merging vertices at the same position), consistently oriented, and
+/// which way its triangles face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Closure {
+    /// Closed and consistently oriented; `outward` when the triangles' normals point out
+    /// (a positive signed volume).
+    Closed {
+        /// Whether the winding gives outward normals.
+        outward: bool,
+    },
+    /// Not a closed surface: `boundary_edges` edges have one triangle (or more than
+    /// two, or two facing the same way).
+    Open {
+        /// Number of edges that are not shared by exactly two oppositely wound triangles.
+        boundary_edges: usize,
+    },
+}
+
+impl MeshData {
+    /// Whether the mesh bounds a solid ([`Closure`]).
+    ///
+    /// ```
+    /// use pathmodes::collision::mesh::{Closure, MeshData};
+    /// use parry3d::math::Vector;
+    /// let v = |x: f32, y: f32, z: f32| Vector::new(x, y, z);
+    /// let vertices = vec![v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0)];
+    /// let tetra = MeshData {
+    ///     vertices: vertices.clone(),
+    ///     triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+    /// };
+    /// assert_eq!(tetra.closure(), Closure::Closed { outward: true });
+    /// let open = MeshData { vertices, triangles: vec![[0, 2, 1], [0, 1, 3]] };
+    /// assert_eq!(open.closure(), Closure::Open { boundary_edges: 4 });
+    /// ```
+    pub fn closure(&self) -> Closure {
+        use std::collections::HashMap;
+        // Vertices at the same position are one (STL files repeat them per triangle).
+        let mut ids: HashMap<[u32; 3], u32> = HashMap::new();
+        let canonical: Vec<u32> = self
+            .vertices
+            .iter()
+            .map(|p| {
+                let key = [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
+                let next = ids.len() as u32;
+                *ids.entry(key).or_insert(next)
+            })
+            .collect();
+        // Directed edges: a closed, consistently wound surface has each exactly once, and
+        // its reverse exactly once.
+        let mut directed: HashMap<(u32, u32), u32> = HashMap::new();
+        for t in &self.triangles {
+            let c = t.map(|i| canonical[i as usize]);
+            for (a, b) in [(c[0], c[1]), (c[1], c[2]), (c[2], c[0])] {
+                if a != b {
+                    *directed.entry((a, b)).or_insert(0) += 1;
+                }
+            }
+        }
+        let boundary_edges = directed
+            .iter()
+            .filter(|&(&(a, b), &n)| n != 1 || directed.get(&(b, a)) != Some(&1))
+            .count();
+        if boundary_edges > 0 {
+            return Closure::Open { boundary_edges };
+        }
+        let volume: f64 = self
+            .triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| {
+                    let p = self.vertices[i as usize];
+                    [f64::from(p.x), f64::from(p.y), f64::from(p.z)]
+                });
+                let cross = [
+                    b[1] * c[2] - b[2] * c[1],
+                    b[2] * c[0] - b[0] * c[2],
+                    b[0] * c[1] - b[1] * c[0],
+                ];
+                a[0] * cross[0] + a[1] * cross[1] + a[2] * cross[2]
+            })
+            .sum();
+        Closure::Closed {
+            outward: volume > 0.0,
+        }
+    }
+}

@@ -1,11 +1,11 @@
 //! Building parry shapes from [`ShapeSpec`]s, and placing them with their pose.
 
-use super::mesh::load_mesh;
+use super::mesh::{Closure, MeshData, load_mesh};
 use super::rotation::from_axis_angle;
 use super::{PlacedShape, RigidPose, ShapeSpec};
 use crate::error::{Error, Result};
 use parry3d::math::{Pose, Vector};
-use parry3d::shape::SharedShape;
+use parry3d::shape::{SharedShape, TriMeshFlags};
 use std::path::Path;
 
 /// A parry shape at a pose, with the name and kind it was built from.
@@ -138,15 +138,53 @@ pub fn build(spec: &ShapeSpec, what: &str, base_dir: &Path) -> Result<(SharedSha
         }
         ShapeSpec::Mesh { file, scale } => {
             let path = base_dir.join(file);
-            let mesh = load_mesh(&path, *scale)?;
-            let trimesh =
-                SharedShape::trimesh(mesh.vertices, mesh.triangles).map_err(|e| Error::Mesh {
+            let mut mesh = load_mesh(&path, *scale)?;
+            // A closed mesh is built oriented outward, with the pseudo-normals that let
+            // `World` tell its inside (a solid); an open one stays a surface.
+            let flags = match mesh.closure() {
+                Closure::Closed { outward } => {
+                    if !outward {
+                        mesh.triangles.iter_mut().for_each(|t| t.swap(1, 2));
+                    }
+                    TriMeshFlags::ORIENTED | TriMeshFlags::MERGE_DUPLICATE_VERTICES
+                }
+                Closure::Open { .. } => TriMeshFlags::empty(),
+            };
+            let trimesh = SharedShape::trimesh_with_flags(mesh.vertices, mesh.triangles, flags)
+                .map_err(|e| Error::Mesh {
                     path: path.clone(),
                     message: format!("not a usable triangle mesh: {e}"),
                 })?;
             (trimesh, identity)
         }
     })
+}
+
+/// Whether `placed` is a closed triangle mesh whose inside is part of it (see
+/// [`Closure`]); `Some(boundary_edges)` when it is an open one (a surface only), `None`
+/// for every other shape and for closed meshes.
+pub(crate) fn open_mesh_edges(placed: &Placed) -> Option<usize> {
+    let mesh = placed.shape.as_trimesh()?;
+    if mesh.pseudo_normals_if_oriented().is_some() {
+        return None;
+    }
+    let data = MeshData {
+        vertices: mesh.vertices().to_vec(),
+        triangles: mesh.indices().to_vec(),
+    };
+    match data.closure() {
+        Closure::Open { boundary_edges } => Some(boundary_edges),
+        Closure::Closed { .. } => None,
+    }
+}
+
+/// Whether `placed` is a closed mesh (oriented, with pseudo-normals): a solid whose
+/// inside collides although no triangle is touched.
+pub(crate) fn is_solid_mesh(placed: &Placed) -> bool {
+    placed
+        .shape
+        .as_trimesh()
+        .is_some_and(|m| m.pseudo_normals_if_oriented().is_some())
 }
 
 /// The largest distance from the origin of the shape's parent frame to any point of the

@@ -59,7 +59,9 @@ pub enum ShapeSpec {
         /// Scale per axis, applied to the vertices (`scale = 0.001` or `[sx, sy, sz]`).
         scale: [f64; 3],
     },
-    /// The triangles of a mesh file (STL, OBJ or DAE), as a (hollow) triangle mesh.
+    /// The triangles of a mesh file (STL, OBJ or DAE). A closed mesh (every edge shared
+    /// by two oppositely wound triangles) is a solid: a body inside it collides; an open
+    /// one is a surface (its obstacle gets a warning).
     Mesh {
         /// The file, relative to the base directory given when building.
         file: PathBuf,

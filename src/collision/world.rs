@@ -3,7 +3,7 @@
 
 use super::PlacedShape;
 use super::broad_phase::{BroadPhase, BroadPhaseKind};
-use super::shape::{Placed, place};
+use super::shape::{Placed, is_solid_mesh, open_mesh_edges, place};
 use super::sweep::PartSweep;
 use crate::error::Result;
 use parry3d::bounding_volume::Aabb;
@@ -33,6 +33,8 @@ use std::path::Path;
 /// ```
 pub struct World {
     obstacles: Vec<Placed>,
+    /// Per obstacle: a closed mesh, whose inside collides (see [`World::first_hit`]).
+    solid: Vec<bool>,
     broad_phase: BroadPhase,
     notes: Vec<String>,
 }
@@ -68,12 +70,19 @@ impl World {
         for (i, spec) in specs.iter().enumerate() {
             let (placed, note) = place(spec, &format!("obstacle {i}"), base_dir)?;
             notes.extend(note);
+            if let Some(edges) = open_mesh_edges(&placed) {
+                notes.push(format!(
+                    "obstacle {i} {:?} (mesh) is not a closed surface ({edges} edges without one oppositely wound neighbour): it is treated as a surface, and a body wholly inside it does not collide",
+                    placed.name
+                ));
+            }
             obstacles.push(placed);
         }
         Ok(Self::from_placed(obstacles, notes, kind))
     }
 
     fn from_placed(obstacles: Vec<Placed>, notes: Vec<String>, kind: BroadPhaseKind) -> Self {
+        let solid = obstacles.iter().map(is_solid_mesh).collect();
         let shapes: Vec<_> = obstacles
             .iter()
             .map(|o| (o.shape.clone(), o.pose))
@@ -85,6 +94,7 @@ impl World {
         let broad_phase = BroadPhase::build(kind, &shapes, &aabbs);
         Self {
             obstacles,
+            solid,
             broad_phase,
             notes,
         }
@@ -123,7 +133,8 @@ impl World {
     }
 
     /// The index of an obstacle that `shape` at `pose` touches or overlaps (the first
-    /// the broad phase finds), if any.
+    /// the broad phase finds), if any. A closed mesh obstacle is a solid: a shape wholly
+    /// inside it (touching no triangle) overlaps it too.
     pub fn first_hit(&self, shape: &dyn Shape, pose: &Pose) -> Option<usize> {
         let aabb = shape.compute_aabb(pose);
         self.first_hit_in(shape, pose, &aabb)
@@ -144,7 +155,8 @@ impl World {
             // An unsupported pair counts as a hit: never call a state free unchecked.
             let hit = DefaultQueryDispatcher
                 .intersection_test(&pos12, shape, &*o.shape)
-                .map_or(true, |r| r.intersecting);
+                .map_or(true, |r| r.intersecting)
+                || (self.solid[i] && inside(shape, pose, o));
             if hit {
                 found = Some(i);
             }
@@ -229,3 +241,105 @@ impl World {
 /// How many times [`World::first_sweep_hit`] bisects a motion before it casts (5 was
 /// fastest on the window-wall benchmark, see `docs/collision.md`).
 const SWEEP_DEPTH: u32 = 5;
+
+/// Whether `shape` at `pose`, which touches no triangle of the closed mesh `mesh`, is
+/// inside it: then all of it is (it is connected), so one of its points decides.
+fn inside(shape: &dyn Shape, pose: &Pose, mesh: &Placed) -> bool {
+    let center = shape.compute_local_aabb().center();
+    let on_shape = shape.project_local_point(center, true).point;
+    mesh.shape.contains_point(&mesh.pose, pose * on_shape)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::{PoseSpec, ShapeSpec};
+    use parry3d::shape::Ball;
+
+    /// A cube of side 2 around the origin; `faces` of its 12 triangles (outward), each
+    /// reversed when `inward`.
+    fn cube_world(name: &str, faces: usize, inward: bool) -> World {
+        let dir =
+            std::env::temp_dir().join(format!("pathmodes-world-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut obj = String::from(
+            "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n",
+        );
+        let triangles = [
+            [1, 3, 2],
+            [1, 4, 3],
+            [5, 6, 7],
+            [5, 7, 8],
+            [1, 2, 6],
+            [1, 6, 5],
+            [4, 7, 3],
+            [4, 8, 7],
+            [1, 5, 8],
+            [1, 8, 4],
+            [2, 3, 7],
+            [2, 7, 6],
+        ];
+        for [a, b, c] in triangles.iter().take(faces) {
+            let (b, c) = if inward { (c, b) } else { (b, c) };
+            obj.push_str(&format!("f {a} {b} {c}\n"));
+        }
+        std::fs::write(dir.join("cube.obj"), obj).unwrap();
+        let spec = PlacedShape::new(
+            ShapeSpec::Mesh {
+                file: "cube.obj".into(),
+                scale: [1.0; 3],
+            },
+            PoseSpec {
+                xyz: [5.0, 0.0, 0.0],
+                ..Default::default()
+            },
+        )
+        .named("crate");
+        World::from_specs(&[spec], &dir).unwrap()
+    }
+
+    #[test]
+    fn a_closed_mesh_is_a_solid_whichever_way_it_is_wound() {
+        let ball = Ball::new(0.2);
+        for inward in [false, true] {
+            let world = cube_world(if inward { "in" } else { "out" }, 12, inward);
+            assert!(world.notes().is_empty(), "{:?}", world.notes());
+            assert_eq!(
+                world.first_hit(&ball, &Pose::translation(5.0, 0.0, 0.0)),
+                Some(0)
+            );
+            assert_eq!(
+                world.first_hit(&ball, &Pose::translation(5.9, 0.0, 0.0)),
+                Some(0)
+            );
+            assert_eq!(
+                world.first_hit(&ball, &Pose::translation(6.5, 0.0, 0.0)),
+                None
+            );
+            assert_eq!(
+                world.first_hit(&ball, &Pose::translation(5.0, 1.5, 0.5)),
+                None
+            );
+        }
+    }
+
+    #[test]
+    fn an_open_mesh_is_a_surface_with_a_warning() {
+        let world = cube_world("open", 10, false);
+        let ball = Ball::new(0.2);
+        assert_eq!(
+            world.first_hit(&ball, &Pose::translation(5.0, 0.0, 0.0)),
+            None
+        );
+        assert_eq!(
+            world.first_hit(&ball, &Pose::translation(5.0, 0.0, 0.9)),
+            Some(0)
+        );
+        assert_eq!(world.notes().len(), 1);
+        assert!(
+            world.notes()[0].contains("\"crate\" (mesh) is not a closed surface"),
+            "{:?}",
+            world.notes()
+        );
+    }
+}
