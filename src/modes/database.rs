@@ -64,6 +64,35 @@ pub(crate) fn equivalent<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &M
     within(problem, a, b, problem.params.epsilon)
 }
 
+/// Whether two paths of `problem` are one mode by the database's own test: closer than
+/// ε by the problem's mode distance (for rigid bodies the positions, unless
+/// `mode_distance = "state"`) and equivalence. For matching the modes of different runs.
+///
+/// ```
+/// use pathmodes::modes::same_mode;
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::{Circle, PlaneObstacles};
+/// let world = PlaneObstacles {
+///     circles: vec![Circle { center: [5.0, 5.0], radius: 1.0 }],
+///     ..Default::default()
+/// };
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let p = Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], PlannerParams::default())
+///     .unwrap();
+/// let above = [[1.0, 5.0], [5.0, 6.5], [9.0, 5.0]];
+/// let just_above = [[1.0, 5.0], [5.0, 6.6], [9.0, 5.0]];
+/// let below = [[1.0, 5.0], [5.0, 3.5], [9.0, 5.0]];
+/// assert!(same_mode(&p, &above, &just_above)); // 0.1 apart, ε = 0.3
+/// assert!(!same_mode(&p, &above, &below));
+/// ```
+pub fn same_mode<S: StateSpace>(problem: &Problem<S>, a: &[S::State], b: &[S::State]) -> bool {
+    let step = comparison_step(problem);
+    let a = Mode::new(problem, 0, a.to_vec(), step);
+    let b = Mode::new(problem, 1, b.to_vec(), step);
+    equivalent(problem, &a, &b)
+}
+
 impl<S: StateSpace> ModeDatabase<S> {
     /// An empty database for `problem` (paths are densified at ε / 5 for comparisons).
     pub fn new(problem: &Problem<S>) -> Self {

@@ -13,7 +13,7 @@ mod synthetic;
 mod termination;
 
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
-pub use database::{ModeDatabase, Optimized};
+pub use database::{ModeDatabase, Optimized, same_mode};
 pub use deformation::deforms_into;
 pub use estimator::Estimator;
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
