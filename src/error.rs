@@ -3,14 +3,29 @@
 use std::path::PathBuf;
 
 /// Everything that can go wrong in `pathmodes`, with the context a user needs to fix it.
+///
+/// A variant that wraps another error exposes it as its [`source`](std::error::Error::source)
+/// and leaves it out of its own message, so that printing the chain (`{:#}` of an
+/// `anyhow::Error`, as the `pathmodes` binary and the Python exceptions do) names each
+/// cause once:
+///
+/// ```
+/// let e = pathmodes::Error::Io {
+///     path: "missing.toml".into(),
+///     source: std::io::Error::from(std::io::ErrorKind::NotFound),
+/// };
+/// assert_eq!(e.to_string(), "missing.toml");
+/// let cause = std::error::Error::source(&e).map(ToString::to_string);
+/// assert_eq!(cause.as_deref(), Some("entity not found"));
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// A file could not be read or written.
-    #[error("{path}: {source}")]
+    #[error("{path}")]
     Io {
         /// The file.
         path: PathBuf,
-        /// The operating-system error.
+        /// The operating-system error (the cause, not repeated in the message).
         #[source]
         source: std::io::Error,
     },

@@ -1,7 +1,8 @@
 //! Bad input gets a clear message and a documented exit code, never a panic (exit 101).
 //!
 //! One row per case: the files it writes, the command line, the exit code and the pieces
-//! of the message (on stderr) that must be there.
+//! of the message (on stderr) that must be there. Every row also checks that the message
+//! names each cause once (an operating-system error is not repeated).
 
 mod common;
 
@@ -373,6 +374,10 @@ fn cases() -> Vec<Case> {
                says: &["--runs must be at least 1"] },
         Case { name: "problem file missing", files: vec![], args: &["run", "{dir}/nothing.toml"], code: 4,
                says: &["nothing.toml", "No such file"] },
+        // Each cause once: the OS message is the error's source, not also in its text
+        // (every row is checked for that below; this one names the whole message).
+        Case { name: "problem file missing, its cause once", files: vec![], args: &["run", "{dir}/nothing.toml"], code: 4,
+               says: &["nothing.toml: No such file or directory (os error 2)"] },
         Case { name: "problem file is a folder", files: vec![], args: &["run", "{dir}"], code: 4,
                says: &["Error: "] },
         Case { name: "output folder missing", files: problem(PLANE.into()), args: &["run", "{dir}/problem.toml", "--json", "{dir}/no/such/out.json"], code: 4,
@@ -413,6 +418,12 @@ fn every_bad_input_gets_its_message_and_exit_code() {
                 c.name,
                 o.status.code(),
                 c.code
+            ));
+        }
+        if stderr.matches("(os error ").count() > 1 {
+            failures.push(format!(
+                "{} (row {i}): the operating-system error is printed more than once: {stderr}",
+                c.name
             ));
         }
         if (c.code == 3 || c.code == 4) && !stderr.starts_with("Error: ") {

@@ -44,6 +44,8 @@ def test_missing_file_raises_os_error_with_the_cli_message(cli, tmp_path):
         pathmodes.load_problem(path)
     assert isinstance(raised.value, FileNotFoundError)
     assert str(raised.value) == cli_error(done)
+    # Each cause once: the OS message is not repeated after itself.
+    assert str(raised.value).count("(os error 2)") == 1, str(raised.value)
 
 
 def test_bad_run_arguments_raise_value_error_with_the_cli_message(cli):
