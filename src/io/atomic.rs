@@ -2,13 +2,17 @@
 //! then a rename).
 //!
 //! A reader of the output, or a process killed while writing it, sees either the old file
-//! or the whole new one, never a truncated file. A process killed (SIGKILL) in the middle
-//! of a write leaves its temporary file behind, named `.NAME.PID.tmp` beside `NAME`.
+//! or the whole new one, never a truncated file. Each write has its own temporary file,
+//! `.NAME.XXXXXX.tmp` beside `NAME` with a random `XXXXXX` (`tempfile`), so that threads
+//! of one process (the Python API, `bench`) writing the same output do not collide: the
+//! last rename wins and the file is one writer's whole content. After the rename the
+//! folder is synced too (on Unix), so that the new name survives a power cut. A process
+//! killed (SIGKILL) in the middle of a write leaves its temporary file behind.
 
 use crate::error::{Error, Result};
-use std::fs::File;
 use std::io::{BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
+use tempfile::NamedTempFile;
 
 /// Write `bytes` to `path` so that readers see either the old file or the whole new one,
 /// never a truncated file.
@@ -49,21 +53,19 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// ```
 pub struct AtomicFile {
     path: PathBuf,
-    tmp: PathBuf,
-    file: Option<BufWriter<File>>,
+    /// The temporary file; `None` once committed. Dropping a `NamedTempFile` removes it.
+    file: Option<BufWriter<NamedTempFile>>,
 }
 
 impl AtomicFile {
     /// Start writing the file that will be at `path`.
     pub fn create(path: &Path) -> Result<Self> {
-        let tmp = temporary_path(path);
-        let file = File::create(&tmp).map_err(|source| Error::Io {
+        let file = temporary_file(path).map_err(|source| Error::Io {
             path: path.to_path_buf(),
             source,
         })?;
         Ok(Self {
             path: path.to_path_buf(),
-            tmp,
             file: Some(BufWriter::new(file)),
         })
     }
@@ -73,7 +75,7 @@ impl AtomicFile {
         &self.path
     }
 
-    /// Flush, sync to disk and rename the file into place.
+    /// Flush, sync to disk, rename the file into place and sync its folder.
     pub fn commit(mut self) -> Result<()> {
         let io = |source| Error::Io {
             path: self.path.clone(),
@@ -82,19 +84,14 @@ impl AtomicFile {
         let Some(writer) = self.file.take() else {
             return Ok(());
         };
-        let result = (|| {
-            let file = writer.into_inner().map_err(|e| e.into_error())?;
-            file.sync_all()?;
-            drop(file);
-            std::fs::rename(&self.tmp, &self.path)
-        })();
-        if result.is_err() {
-            let _ = std::fs::remove_file(&self.tmp);
-        }
-        result.map_err(io)
+        // On an error the temporary file is dropped, which removes it.
+        let file = writer.into_inner().map_err(|e| io(e.into_error()))?;
+        file.as_file().sync_all().map_err(io)?;
+        file.persist(&self.path).map_err(|e| io(e.error))?;
+        sync_folder(&folder(&self.path)).map_err(io)
     }
 
-    fn writer(&mut self) -> std::io::Result<&mut BufWriter<File>> {
+    fn writer(&mut self) -> std::io::Result<&mut BufWriter<NamedTempFile>> {
         self.file
             .as_mut()
             .ok_or_else(|| std::io::Error::other("the file was already committed"))
@@ -117,26 +114,48 @@ impl Seek for AtomicFile {
     }
 }
 
-impl Drop for AtomicFile {
-    fn drop(&mut self) {
-        if self.file.take().is_some() {
-            let _ = std::fs::remove_file(&self.tmp);
-        }
+/// The folder of `path` (`.` for a bare file name).
+fn folder(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
     }
 }
 
-/// `.NAME.PID.tmp` in the folder of `path`: hidden, named after the output and the
-/// process writing it (so that concurrent writers do not collide).
-fn temporary_path(path: &Path) -> PathBuf {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
+/// A new, uniquely named `.NAME.XXXXXX.tmp` in the folder of `path`: hidden, named after
+/// the output, and created with the permissions a plain `File::create` gives (the
+/// umask's), not `tempfile`'s owner-only default, since it becomes the output.
+fn temporary_file(path: &Path) -> std::io::Result<NamedTempFile> {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "out".into());
-    dir.join(format!(".{name}.{}.tmp", std::process::id()))
+    let prefix = format!(".{name}.");
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(".tmp");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    builder.tempfile_in(folder(path))
+}
+
+/// Sync the folder `dir`, so that a rename into it is on disk. Only Unix can open a
+/// folder as a file; file systems that cannot sync folders are left as they are.
+fn sync_folder(dir: &Path) -> std::io::Result<()> {
+    #[cfg(unix)]
+    match std::fs::File::open(dir).and_then(|d| d.sync_all()) {
+        Err(e)
+            if matches!(
+                e.kind(),
+                std::io::ErrorKind::InvalidInput | std::io::ErrorKind::Unsupported
+            ) => {}
+        other => return other,
+    }
+    #[cfg(not(unix))]
+    let _ = dir;
+    Ok(())
 }
 
 /// The text of the file at `path`, with the path in the error.
@@ -155,4 +174,69 @@ pub(crate) fn read_text(path: &Path) -> Result<String> {
             }
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn threads_writing_one_path_at_once_all_succeed_and_leave_one_whole_file() {
+        let dir = std::env::temp_dir().join(format!("pathmodes-atomic-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("out.bin");
+        // Big enough that the writes overlap in time; each writer's bytes are its number.
+        const LEN: usize = 1 << 20;
+        let writers = 8u8;
+        let barrier = std::sync::Barrier::new(usize::from(writers));
+        std::thread::scope(|s| {
+            let handles: Vec<_> = (0..writers)
+                .map(|i| {
+                    let (path, barrier) = (&path, &barrier);
+                    s.spawn(move || {
+                        barrier.wait();
+                        write_atomic(path, &vec![i; LEN])
+                    })
+                })
+                .collect();
+            for h in handles {
+                h.join().unwrap().unwrap();
+            }
+        });
+        let bytes = std::fs::read(&path).unwrap();
+        assert_eq!(bytes.len(), LEN, "the file is one writer's whole content");
+        assert!(
+            bytes.iter().all(|&b| b == bytes[0]),
+            "the file mixes writers"
+        );
+        let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+        assert_eq!(left.len(), 1, "no temporary file is left: {left:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_file_in_a_missing_folder_is_an_io_error_naming_the_output() {
+        let path = std::env::temp_dir().join("pathmodes-no-such-folder/out.json");
+        let e = write_atomic(&path, b"{}").unwrap_err();
+        assert!(
+            matches!(&e, Error::Io { path: p, .. } if p == &path),
+            "{e:?}"
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn the_output_gets_the_permissions_of_a_plain_create() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = std::env::temp_dir().join(format!("pathmodes-perm-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let plain = dir.join("plain");
+        std::fs::write(&plain, b"x").unwrap();
+        let atomic = dir.join("atomic");
+        write_atomic(&atomic, b"x").unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode(&atomic), mode(&plain));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
