@@ -220,11 +220,21 @@ fn a_time_limit_bounds_every_benchmark_run() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Whether `name` is the temporary file of an atomic write of `output` (`.NAME.PID.tmp`).
+/// Whether `name` is the temporary file of an atomic write of `output`:
+/// `.NAME.PID.XXXXXX.tmp` (a random suffix per write), or `.NAME.PID.tmp` as earlier
+/// versions wrote it.
 fn is_temporary_of(name: &str, output: &str) -> bool {
-    name.strip_prefix(&format!(".{output}."))
+    let Some(middle) = name
+        .strip_prefix(&format!(".{output}."))
         .and_then(|rest| rest.strip_suffix(".tmp"))
-        .is_some_and(|pid| !pid.is_empty() && pid.bytes().all(|b| b.is_ascii_digit()))
+    else {
+        return false;
+    };
+    let (pid, random) = middle.split_once('.').unwrap_or((middle, "x"));
+    !pid.is_empty()
+        && pid.bytes().all(|b| b.is_ascii_digit())
+        && !random.is_empty()
+        && random.bytes().all(|b| b.is_ascii_alphanumeric())
 }
 
 #[test]
@@ -284,4 +294,7 @@ fn temporary_names_are_recognized() {
     assert!(!is_temporary_of(".out.json.tmp", "out.json"));
     assert!(!is_temporary_of("out.json.1234.tmp", "out.json"));
     assert!(!is_temporary_of(".out.json.12a.tmp", "out.json"));
+    assert!(is_temporary_of(".out.json.1234.aB3xY9.tmp", "out.json"));
+    assert!(!is_temporary_of(".out.json.1234..tmp", "out.json"));
+    assert!(!is_temporary_of(".out.json.12a.aB3xY9.tmp", "out.json"));
 }

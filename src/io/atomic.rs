@@ -3,11 +3,12 @@
 //!
 //! A reader of the output, or a process killed while writing it, sees either the old file
 //! or the whole new one, never a truncated file. Each write has its own temporary file,
-//! `.NAME.XXXXXX.tmp` beside `NAME` with a random `XXXXXX` (`tempfile`), so that threads
-//! of one process (the Python API, `bench`) writing the same output do not collide: the
-//! last rename wins and the file is one writer's whole content. After the rename the
-//! folder is synced too (on Unix), so that the new name survives a power cut. A process
-//! killed (SIGKILL) in the middle of a write leaves its temporary file behind.
+//! `.NAME.PID.XXXXXX.tmp` beside `NAME` (the writing process's id, then random letters
+//! and digits from `tempfile`), so that threads of one process (the Python API, `bench`)
+//! writing the same output do not collide: the last rename wins and the file is one
+//! writer's whole content. After the rename the folder is synced too (on Unix), so that
+//! the new name survives a power cut. A process killed (SIGKILL) in the middle of a write
+//! leaves its temporary file behind.
 
 use crate::error::{Error, Result};
 use std::io::{BufWriter, Seek, SeekFrom, Write};
@@ -122,15 +123,16 @@ fn folder(path: &Path) -> PathBuf {
     }
 }
 
-/// A new, uniquely named `.NAME.XXXXXX.tmp` in the folder of `path`: hidden, named after
-/// the output, and created with the permissions a plain `File::create` gives (the
-/// umask's), not `tempfile`'s owner-only default, since it becomes the output.
+/// A new, uniquely named `.NAME.PID.XXXXXX.tmp` in the folder of `path`: hidden, named
+/// after the output and the process (which one left it, if it is killed), and created
+/// with the permissions a plain `File::create` gives (the umask's), not `tempfile`'s
+/// owner-only default, since it becomes the output.
 fn temporary_file(path: &Path) -> std::io::Result<NamedTempFile> {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "out".into());
-    let prefix = format!(".{name}.");
+    let prefix = format!(".{name}.{}.", std::process::id());
     let mut builder = tempfile::Builder::new();
     builder.prefix(&prefix).suffix(".tmp");
     #[cfg(unix)]
