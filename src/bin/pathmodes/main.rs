@@ -1,5 +1,6 @@
 //! The `pathmodes` command-line tool: a thin shell over the library.
 
+mod bench;
 mod cli;
 mod commands;
 mod interrupt;

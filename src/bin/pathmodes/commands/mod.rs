@@ -1,13 +1,8 @@
-//! One file per subcommand.
+//! One file per subcommand (the benchmarks are in `bench/`).
 
-mod bench_mbm;
-mod bench_paper;
-mod bench_recall;
-mod bench_roadmap;
 mod compress;
 mod export;
 mod inspect;
-mod recall_world;
 mod render;
 mod report;
 mod result_file;
@@ -15,7 +10,10 @@ mod run;
 mod threads;
 mod verify;
 
-use crate::cli::{BenchCommand, Cli, Command};
+pub use run::estimate;
+pub use threads::use_threads;
+
+use crate::cli::{Cli, Command};
 
 /// Run the command the user asked for.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
@@ -31,29 +29,6 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Compress(args)) => compress::compress(args),
         Some(Command::Render(args)) => render::render(args),
         Some(Command::Inspect(args)) => inspect::inspect(args),
-        Some(Command::Bench {
-            which: BenchCommand::Paper(args),
-        }) => {
-            threads::use_threads(args.threads)?;
-            bench_paper::bench_paper(args, quiet)
-        }
-        Some(Command::Bench {
-            which: BenchCommand::Roadmap(args),
-        }) => {
-            threads::use_threads(args.threads)?;
-            bench_roadmap::bench_roadmap(args)
-        }
-        Some(Command::Bench {
-            which: BenchCommand::Mbm(args),
-        }) => {
-            threads::use_threads(args.threads)?;
-            bench_mbm::bench_mbm(args)
-        }
-        Some(Command::Bench {
-            which: BenchCommand::Recall(args),
-        }) => {
-            threads::use_threads(args.threads)?;
-            bench_recall::bench_recall(args, quiet)
-        }
+        Some(Command::Bench { which }) => crate::bench::dispatch(which, quiet),
     }
 }

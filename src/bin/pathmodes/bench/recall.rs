@@ -1,9 +1,9 @@
 //! `pathmodes bench recall`: mode recall and precision on seeded random plane worlds,
 //! checked against the taut-path ground truth of `pathmodes verify`.
 
+use super::args::BenchRecallArgs;
 use super::recall_world::{EXTENT, RecallWorld};
-use super::run::estimate;
-use crate::cli::BenchRecallArgs;
+use crate::commands::estimate;
 use crate::interrupt;
 use crate::progress::Bars;
 use anyhow::Context;

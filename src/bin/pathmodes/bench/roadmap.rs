@@ -4,7 +4,7 @@
 //! simplified — and then a whole run of the estimator for the shortest mode, for
 //! side-by-side comparisons (`benches/peers/`).
 
-use crate::cli::BenchRoadmapArgs;
+use super::args::BenchRoadmapArgs;
 use anyhow::Context;
 use pathmodes::io::{load_problem, write_atomic};
 use pathmodes::optimize::Simplifier;

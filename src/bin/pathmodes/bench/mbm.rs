@@ -1,8 +1,8 @@
 //! `pathmodes bench mbm`: MotionBenchMaker problems (MoveIt scene + request YAML) for one
 //! robot, a summary per scenario and overall.
 
-use super::run::estimate;
-use crate::cli::BenchMbmArgs;
+use super::args::BenchMbmArgs;
+use crate::commands::estimate;
 use anyhow::Context;
 use pathmodes::io::{ArmRobot, RobotFiles, write_atomic};
 use serde::Serialize;

@@ -1,7 +1,7 @@
 //! `pathmodes bench paper`: the paper's four surfaces, N runs each, beside its table.
 
-use super::run::estimate;
-use crate::cli::BenchPaperArgs;
+use super::args::BenchPaperArgs;
+use crate::commands::estimate;
 use crate::interrupt;
 use crate::progress::Bars;
 use anyhow::Context;
