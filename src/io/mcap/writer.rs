@@ -22,8 +22,10 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// Joint-state timestamps: one second per unit of distance travelled (radian or metre).
 const NANOS_PER_UNIT: f64 = 1e9;
 
-/// The kind of MCAP file to write.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+/// The kind of MCAP file to write (with the `cli` feature, also a command-line value:
+/// `default`, `ros2`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum McapProfile {
     /// JSON messages with JSON schemas (Foxglove; read back by `compress`): see
     /// [`write_mcap`].

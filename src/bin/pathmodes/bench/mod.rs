@@ -8,7 +8,7 @@ mod recall;
 mod recall_world;
 mod roadmap;
 
-pub use args::{BenchCommand, BenchMbmArgs, BenchPaperArgs, BenchRecallArgs, BenchRoadmapArgs};
+pub use args::BenchCommand;
 
 use crate::commands::use_threads;
 
