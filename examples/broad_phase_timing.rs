@@ -5,7 +5,7 @@
 //! `cargo run --release --features rapier --example broad_phase_timing`
 //! (without the feature only parry's BVH is timed). Figures: docs/collision.md.
 
-#[path = "../tests/common/box_world.rs"]
+#[path = "../tests/suite/common/box_world.rs"]
 mod box_world;
 
 use box_world::{KINDS, box_body, boxes};

@@ -1,0 +1,231 @@
+//! The repository's Panda and UR5 among the MotionBenchMaker scenes: every start state is free,
+//! and hand-made colliding configurations are caught, naming the links.
+
+use crate::common;
+
+use common::arm::{mbm_problems, scene_world, start_state, test_robot};
+use pathmodes::io::{ArmRobot, RobotFiles};
+use pathmodes::prelude::*;
+use pathmodes::robot::CollisionModel;
+use std::sync::Arc;
+
+fn all_start_states_free(name: &str, model: CollisionModel) -> (usize, Vec<String>) {
+    let robot = test_robot(name);
+    let problems = mbm_problems(name);
+    let collider = Arc::new(robot.collider(model));
+    let mut bad = Vec::new();
+    for (scenario, scene, request) in &problems {
+        let (names, positions) = start_state(request);
+        let q = robot.configuration(&names, &positions);
+        let validity = robot.validity(collider.clone(), scene_world(scene), q.clone());
+        let state = validity.arm().state_of(&q);
+        if let Some(why) = validity.collision_report(&state) {
+            bad.push(format!("{scenario} {}: {why}", request.display()));
+        }
+    }
+    // 7 scenarios × 100 problems per robot.
+    assert_eq!(problems.len(), 700, "{name}");
+    (problems.len(), bad)
+}
+
+#[test]
+fn every_panda_start_state_is_free_with_meshes() {
+    let (n, bad) = all_start_states_free("panda", CollisionModel::default());
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    eprintln!("panda: {n} start states free");
+}
+
+/// The UR5's forearm is concave: its convex hull reaches the wrist and, in the
+/// `table_under_pick` start pose, the table top, so only exact meshes (hulls confirmed on
+/// the triangles) see these start states as free.
+#[test]
+fn every_ur5_start_state_is_free_with_exact_meshes() {
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::Meshes { exact: true });
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    eprintln!("ur5: {n} start states free");
+}
+
+/// The default model confirms the contacts of the concave forearm's hull on its convex
+/// parts: every UR5 start state and every goal is free, as loaded for planning.
+#[test]
+fn every_ur5_start_and_goal_is_free_with_convex_parts() {
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::ConvexParts);
+    assert!(bad.is_empty(), "{} of {n}:\n{}", bad.len(), bad.join("\n"));
+    let dir = common::data("robots/ur5");
+    let files = RobotFiles::find_in(&dir).unwrap();
+    let robot = ArmRobot::load(&files, None).unwrap();
+    let problems = mbm_problems("ur5");
+    let bad: Vec<String> = problems
+        .iter()
+        .filter_map(|(scenario, scene, request)| {
+            let loaded = robot.moveit_problem(scene, request, None);
+            loaded
+                .err()
+                .map(|e| format!("{scenario} {}: {e}", request.display()))
+        })
+        .collect();
+    assert!(
+        bad.is_empty(),
+        "{} of {}:\n{}",
+        bad.len(),
+        problems.len(),
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn every_panda_start_state_is_free_with_exact_meshes() {
+    let (n, bad) = all_start_states_free("panda", CollisionModel::Meshes { exact: true });
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
+/// With plain convex hulls the UR5's folded `table_under_pick` start is (conservatively)
+/// in collision: the hull of the forearm touches the wrist.
+#[test]
+fn ur5_hulls_are_conservative_in_table_under_pick() {
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::Meshes { exact: false });
+    assert!(
+        !bad.is_empty() && bad.len() < n / 10,
+        "{} of {n}",
+        bad.len()
+    );
+    assert!(
+        bad.iter()
+            .all(|b| b.starts_with("table_under_pick_ur5") && b.contains("forearm_link")),
+        "{bad:?}"
+    );
+}
+
+/// The spherized models are conservative but close: every Panda start state is free with
+/// them, and all but a few UR5 ones (the folded `table_under_pick` pose, whose upper-arm
+/// spheres graze the table).
+#[test]
+fn start_states_are_free_with_spheres() {
+    let (n, bad) = all_start_states_free("panda", CollisionModel::Spheres);
+    assert!(
+        bad.is_empty(),
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    let (n, bad) = all_start_states_free("ur5", CollisionModel::Spheres);
+    assert!(
+        bad.len() * 100 <= n,
+        "{} of {n} in collision:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
+/// The SIMD sphere path answers what the scalar sphere collider answers, on random
+/// configurations and segments of the Panda and UR5 in MotionBenchMaker scenes — up to
+/// `f32` rounding at contact: every disagreement is settled by growing or shrinking the
+/// robot's spheres by 0.1 mm.
+#[test]
+fn simd_spheres_agree_with_the_scalar_spheres() {
+    use pathmodes::space::PlannerRng;
+    use pathmodes::validity::{MotionValidator, RakeMotion, SimdArm};
+    use rand::SeedableRng;
+    const TOLERANCE: f32 = 1e-4;
+    for name in ["panda", "ur5"] {
+        let robot = test_robot(name);
+        let problems = mbm_problems(name);
+        let collider = Arc::new(robot.collider(CollisionModel::Spheres));
+        let mut rng = PlannerRng::seed_from_u64(11);
+        let (mut states, mut colliding, mut near, mut segments) = (0, 0, 0, 0);
+        for (scenario, scene, request) in problems.iter().step_by(5) {
+            let (names, positions) = start_state(request);
+            let q = robot.configuration(&names, &positions);
+            let validity = robot.validity(collider.clone(), scene_world(scene), q.clone());
+            let simd = validity
+                .simd()
+                .unwrap_or_else(|| panic!("{scenario}: no SIMD path for a primitive scene"))
+                .clone();
+            let grown = SimdArm::inflated(&simd, TOLERANCE);
+            let shrunk = SimdArm::inflated(&simd, -TOLERANCE);
+            let arm = validity.arm().clone();
+            let start = arm.state_of(&q);
+            let mut batch = Vec::new();
+            for k in 0..200 {
+                // Half uniform, half near the (free) start state: many states near contact.
+                let s = if k % 2 == 0 {
+                    arm.sample_uniform(&mut rng)
+                } else {
+                    arm.sample_near(&start, 0.1 * arm.maximum_extent(), &mut rng)
+                };
+                let scalar = validity.contact(&s).is_none();
+                let fast = simd.state_free(&s);
+                if scalar != fast {
+                    near += 1;
+                    assert!(
+                        if scalar {
+                            shrunk.state_free(&s)
+                        } else {
+                            !grown.state_free(&s)
+                        },
+                        "{scenario}: {s:?} is {} on the scalar spheres and {} on SIMD beyond {TOLERANCE} m",
+                        if scalar { "free" } else { "in collision" },
+                        if fast { "free" } else { "in collision" },
+                    );
+                }
+                states += 1;
+                colliding += usize::from(!scalar);
+                batch.push(s);
+                if batch.len() == 8 {
+                    // Eight lanes at once: in collision exactly when some lane is.
+                    let refs: Vec<&[f64]> = batch.iter().map(|s| s.as_slice()).collect();
+                    let each = batch.iter().all(|s| simd.state_free(s));
+                    assert_eq!(simd.states_free(&refs), each, "{scenario}: a batch of 8");
+                    batch.clear();
+                }
+            }
+            // Motions: the rake checks the states the one-by-one validator checks.
+            let resolution = 0.01 * arm.maximum_extent();
+            let one_by_one = MotionValidator::new(resolution);
+            let scalar_valid = |s: &Vec<f64>| validity.contact(s).is_none();
+            for _ in 0..40 {
+                let a = arm.sample_near(&start, 0.05 * arm.maximum_extent(), &mut rng);
+                let b = arm.sample_near(&a, 0.2 * arm.maximum_extent(), &mut rng);
+                if !scalar_valid(&a) {
+                    continue;
+                }
+                segments += 1;
+                let want = one_by_one.check(&*arm, &scalar_valid, &a, &b);
+                let rake = |simd: &SimdArm| {
+                    let motion = RakeMotion::new(Arc::new(simd.clone()), resolution);
+                    let valid = |s: &Vec<f64>| simd.state_free(s);
+                    pathmodes::validity::MotionValidity::check(&motion, &*arm, &valid, &a, &b)
+                };
+                if rake(&simd) != want {
+                    near += 1;
+                    assert!(
+                        if want { rake(&shrunk) } else { !rake(&grown) },
+                        "{scenario}: segment {a:?} → {b:?} disagrees beyond {TOLERANCE} m"
+                    );
+                }
+            }
+        }
+        assert!(
+            colliding * 10 > states && colliding * 10 < states * 9,
+            "{name}: {colliding} of {states} states collide: not a mixed sample"
+        );
+        eprintln!(
+            "{name}: {states} states ({colliding} colliding), {segments} segments, {near} within {TOLERANCE} m of contact"
+        );
+    }
+}

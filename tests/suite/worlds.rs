@@ -1,0 +1,95 @@
+//! Every scenario in `worlds/` finds what its `[expect]` table says.
+
+use crate::common;
+
+use pathmodes::io::load_problem;
+use pathmodes::{Estimator, Termination, with_problem};
+
+#[test]
+fn every_world_finds_its_expected_modes() {
+    let files = common::world_files();
+    assert!(
+        files.len() >= 7,
+        "expected the shipped scenarios, found {files:?}"
+    );
+    let mut failures = Vec::new();
+    for file in &files {
+        let loaded = load_problem(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+        let expect = loaded.expect.clone();
+        assert!(
+            expect.modes.is_some() || expect.modes_min.is_some(),
+            "{} has no [expect] modes",
+            file.display()
+        );
+        for seed in [1, 2] {
+            let mut problem = load_problem(file).unwrap().problem;
+            problem.params_mut().seed = seed;
+            let (n, termination) = with_problem!(&problem, p => {
+                let e = Estimator::new(p).run();
+                (e.modes.len(), e.termination)
+            });
+            let ok = termination == Termination::Converged
+                && expect.modes.is_none_or(|m| m == n)
+                && expect.modes_min.is_none_or(|m| n >= m)
+                && expect.modes_max.is_none_or(|m| n <= m);
+            eprintln!("{} seed {seed}: {n} modes ({termination})", file.display());
+            if !ok {
+                failures.push(format!(
+                    "{} seed {seed}: found {n} modes ({termination}), expected {:?}",
+                    file.display(),
+                    expect
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// `se3-two-walls`: every mode passes the first wall through one of its two windows and
+/// the second through one of its three, and the modes take at least five of the six
+/// window pairs.
+#[test]
+fn two_walls_modes_pass_through_windows() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let file = std::path::Path::new(root).join("worlds/se3-two-walls.toml");
+    let problem = load_problem(&file).unwrap().problem;
+    let set = with_problem!(&problem, p => Estimator::new(p).run().to_mode_set(p));
+    // (y, z) centres of the 1 × 1 m windows of the walls at x = 3.5 and x = 6.5.
+    let walls: [(f64, &[[f64; 2]]); 2] = [
+        (3.5, &[[1.5, 1.0], [4.5, 2.0]]),
+        (6.5, &[[1.0, 2.0], [3.0, 1.0], [5.0, 2.0]]),
+    ];
+    let mut pairs = std::collections::BTreeSet::new();
+    for (k, mode) in set.modes.iter().enumerate() {
+        let windows: Vec<usize> = walls
+            .iter()
+            .map(|(x, centres)| {
+                let crossing = mode
+                    .states
+                    .windows(2)
+                    .find_map(|w| {
+                        let (a, b) = (&w[0], &w[1]);
+                        ((a[0] - x) * (b[0] - x) <= 0.0 && a[0] != b[0]).then(|| {
+                            let t = (x - a[0]) / (b[0] - a[0]);
+                            [a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])]
+                        })
+                    })
+                    .unwrap_or_else(|| panic!("mode {k} does not cross the wall at x = {x}"));
+                centres
+                    .iter()
+                    .position(|c| {
+                        (crossing[0] - c[0]).abs() <= 0.5 && (crossing[1] - c[1]).abs() <= 0.5
+                    })
+                    .unwrap_or_else(|| {
+                        panic!("mode {k} crosses x = {x} at {crossing:?}, in no window")
+                    })
+            })
+            .collect();
+        pairs.insert((windows[0], windows[1]));
+    }
+    assert!(
+        pairs.len() >= 5,
+        "window pairs {pairs:?} of {} modes",
+        set.modes.len()
+    );
+}
