@@ -1,5 +1,5 @@
-"""Checks of pathmodes.distributed against the command line, for the figures of the
-README's "Beyond one machine" section.
+"""Checks of pathmodes.distributed against the command line, for the figures of
+docs/distributed.md.
 
     python python/benches/distributed.py compare-compress cli.json sharded.json \\
         --problem worlds/plane-two-discs.toml

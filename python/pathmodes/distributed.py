@@ -247,7 +247,7 @@ def compress_distributed(
     are then compressed again (in shard order) into the final modes, and each path's
     membership is composed: path → its shard's mode → the final mode.
 
-    What equals a single-machine `compress` (see the README, "Beyond one machine"): the
+    What equals a single-machine `compress` (see docs/distributed.md): the
     partition of the paths and the skipped paths exactly, when the modes are farther
     apart than ε (each path within ε of one mode only); the modes within ε, and their
     costs within ε_E, since a mode is represented by the cheapest of the paths that were

@@ -62,12 +62,12 @@ pub struct RunArgs {
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
-    /// Write the result as MCAP to this file (channels: see the README's "MCAP export").
+    /// Write the result as MCAP to this file (channels: see docs/mcap.md).
     #[arg(long)]
     pub mcap: Option<PathBuf>,
     /// MCAP profile: `default` (JSON channels with JSON schemas, for Foxglove and
     /// `compress`) or `ros2` (CDR messages with `ros2msg` schemas: JointTrajectory, Path,
-    /// MarkerArray, DisplayTrajectory; see the README's "ROS 2 MCAP").
+    /// MarkerArray, DisplayTrajectory; see docs/mcap.md, "ROS 2 MCAP").
     #[arg(long, value_enum, default_value_t = McapProfile::Default, requires = "mcap")]
     pub mcap_profile: McapProfile,
     /// Draw the result as SVG to this file.
@@ -111,7 +111,7 @@ pub struct ExportArgs {
     pub mcap: PathBuf,
     /// MCAP profile: `default` (JSON channels with JSON schemas, for Foxglove and
     /// `compress`) or `ros2` (CDR messages with `ros2msg` schemas: JointTrajectory, Path,
-    /// MarkerArray, DisplayTrajectory; see the README's "ROS 2 MCAP").
+    /// MarkerArray, DisplayTrajectory; see docs/mcap.md, "ROS 2 MCAP").
     #[arg(long, value_enum, default_value_t = McapProfile::Default)]
     pub mcap_profile: McapProfile,
 }
@@ -133,7 +133,7 @@ pub struct CompressArgs {
     pub mcap: Option<PathBuf>,
     /// MCAP profile: `default` (JSON channels with JSON schemas, for Foxglove and
     /// `compress`) or `ros2` (CDR messages with `ros2msg` schemas: JointTrajectory, Path,
-    /// MarkerArray, DisplayTrajectory; see the README's "ROS 2 MCAP").
+    /// MarkerArray, DisplayTrajectory; see docs/mcap.md, "ROS 2 MCAP").
     #[arg(long, value_enum, default_value_t = McapProfile::Default, requires = "mcap")]
     pub mcap_profile: McapProfile,
 }
