@@ -34,7 +34,8 @@ pub enum Command {
     /// Show a URDF robot: links, joints, limits, collision geometry; with `--q`, the
     /// world pose of every link.
     Inspect(InspectArgs),
-    /// Benchmarks (their arguments and code live apart, in `bench/`).
+    /// Benchmarks.
+    // Their arguments and code live apart from the user commands, in `bench/`.
     Bench {
         /// Which benchmark.
         #[command(subcommand)]
