@@ -214,6 +214,52 @@ fn the_demo_runs_the_run_pipeline_and_writes_its_picture_here() {
 
 /// `bench recall` writes its JSON contract, and its worlds as problem files that load.
 #[test]
+fn bench_stability_writes_its_json_contract() {
+    let out = temp("stability.json");
+    let o = pathmodes(&[
+        "--quiet",
+        "bench",
+        "stability",
+        "worlds/plane-two-discs.toml",
+        "--seeds",
+        "3",
+        "--time-limit",
+        "20",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let summary = &v["summary"];
+    for key in [
+        "problems",
+        "seeds",
+        "modes",
+        "stable_share",
+        "converged_runs",
+        "median_time_s",
+    ] {
+        assert!(!summary[key].is_null(), "summary.{key} missing: {summary}");
+    }
+    assert_eq!(summary["problems"], 1);
+    assert_eq!(summary["seeds"], 3);
+    let problem = &v["problems"][0];
+    assert_eq!(problem["name"], "worlds/plane-two-discs.toml");
+    assert!(problem["converged_runs"].is_u64());
+    // Two discs: the straight path between them and the two round them, each found by
+    // every seed (the world converges in well under a second).
+    let modes = problem["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 3, "{modes:?}");
+    for m in modes {
+        assert!(m["cost"].is_f64());
+        assert_eq!(m["seeds_found"], 3, "{m}");
+    }
+    assert_eq!(summary["stable_share"], 1.0);
+    assert_eq!(summary["modes"], 3);
+}
+
+#[test]
 fn bench_recall_writes_its_json_contract() {
     let out = temp("recall.json");
     let dir = temp("recall-worlds");

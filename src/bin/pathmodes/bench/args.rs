@@ -16,6 +16,10 @@ pub enum BenchCommand {
     /// Mode recall and false modes on seeded random plane worlds, against the taut-path
     /// ground truth of `verify`.
     Recall(BenchRecallArgs),
+    /// The same problems for seeds 1..K: the modes of different seeds matched by the mode
+    /// distance, how many seeds found each, and the share of the cheap modes that
+    /// (almost) every seed finds.
+    Stability(BenchStabilityArgs),
 }
 
 /// `pathmodes bench recall`.
@@ -121,6 +125,38 @@ pub struct BenchPaperArgs {
     pub json: Option<PathBuf>,
     /// Worker threads (default: all cores, or `RAYON_NUM_THREADS`); the modes found do
     /// not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// `pathmodes bench stability`.
+#[derive(Debug, clap::Args)]
+pub struct BenchStabilityArgs {
+    /// Problem files (TOML); with or instead of `--problems`.
+    pub files: Vec<PathBuf>,
+    /// MotionBenchMaker problems: `<scenario>/sceneNNNN.yaml` + `requestNNNN.yaml` (with
+    /// `--robot`).
+    #[arg(long)]
+    pub problems: Option<PathBuf>,
+    /// The robot's folder for `--problems`: its URDF and SRDF.
+    #[arg(long)]
+    pub robot: Option<PathBuf>,
+    /// Seeds 1..=K per problem.
+    #[arg(long, default_value_t = 5)]
+    pub seeds: u64,
+    /// Problems per scenario of `--problems` (the first N by number; default: all).
+    #[arg(long)]
+    pub per_scenario: Option<usize>,
+    /// Wall-clock limit of each run in seconds.
+    #[arg(long, default_value_t = 30.0)]
+    pub time_limit: f64,
+    /// Collision model of the robot (see `bench mbm --model`).
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Write the report as JSON to this file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
 }

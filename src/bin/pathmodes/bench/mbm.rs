@@ -14,11 +14,11 @@ use std::path::{Path, PathBuf};
 const SOLVED_WITHIN_S: f64 = 1.0;
 
 /// One problem of a scenario: `sceneNNNN.yaml` and `requestNNNN.yaml`.
-struct ProblemFiles {
-    scenario: String,
-    index: u32,
-    scene: PathBuf,
-    request: PathBuf,
+pub(super) struct ProblemFiles {
+    pub(super) scenario: String,
+    pub(super) index: u32,
+    pub(super) scene: PathBuf,
+    pub(super) request: PathBuf,
 }
 
 /// The outcome of one problem (the JSON `problems` entries).
@@ -187,7 +187,10 @@ fn run_one(
 
 /// The scenarios under `dir` (its sub-folders, by name; or `dir` itself when it holds
 /// scene files), each with its problems by number.
-fn find_problems(dir: &Path, per_scenario: Option<usize>) -> anyhow::Result<Vec<ProblemFiles>> {
+pub(super) fn find_problems(
+    dir: &Path,
+    per_scenario: Option<usize>,
+) -> anyhow::Result<Vec<ProblemFiles>> {
     let read = |d: &Path| -> anyhow::Result<Vec<PathBuf>> {
         let mut entries = std::fs::read_dir(d)
             .map_err(|source| pathmodes::Error::Io {

@@ -7,6 +7,7 @@ mod paper;
 mod recall;
 mod recall_world;
 mod roadmap;
+mod stability;
 
 pub use args::BenchCommand;
 
@@ -30,6 +31,10 @@ pub fn dispatch(which: BenchCommand, quiet: bool) -> anyhow::Result<()> {
         BenchCommand::Recall(args) => {
             use_threads(args.threads)?;
             recall::bench_recall(args, quiet)
+        }
+        BenchCommand::Stability(args) => {
+            use_threads(args.threads)?;
+            stability::bench_stability(args)
         }
     }
 }
