@@ -23,6 +23,6 @@ pub use problem::{PlannerParams, Problem};
 /// The traits a user needs in scope.
 pub mod prelude {
     pub use crate::optimize::PathOptimizer;
-    pub use crate::space::StateSpace;
+    pub use crate::space::{Measure, StateSpace};
     pub use crate::validity::StateValidity;
 }

@@ -64,9 +64,6 @@ impl StateSpace for SeamlessTorus {
     fn maximum_extent(&self) -> f64 {
         TAU * std::f64::consts::SQRT_2
     }
-    fn measure(&self) -> f64 {
-        self.0.measure()
-    }
     fn enforce_bounds(&self, s: &mut [f64; 2]) {
         self.0.enforce_bounds(s)
     }
@@ -81,6 +78,12 @@ impl StateSpace for SeamlessTorus {
     }
     fn state_from_coordinates(&self, c: &[f64]) -> pathmodes::Result<[f64; 2]> {
         self.0.state_from_coordinates(c)
+    }
+}
+
+impl Measure for SeamlessTorus {
+    fn measure(&self) -> f64 {
+        self.0.measure()
     }
 }
 
@@ -234,7 +237,7 @@ fn chi_square(samples: &[[f64; 2]], domain: [[f64; 2]; 2], areas: &[f64]) -> f64
 
 /// Draw [`SAMPLES`] uniform samples and return the chi-square statistic; also check that
 /// `measure` agrees with the triangulated total area.
-fn uniformity<S: StateSpace + Parametrization>(space: &S, seed: u64) -> f64 {
+fn uniformity<S: Measure + Parametrization>(space: &S, seed: u64) -> f64 {
     let domain = space.domain();
     let areas = triangulated_cell_areas(space, domain);
     let total: f64 = areas.iter().sum();

@@ -6,7 +6,7 @@ use super::problem_file::invalid;
 use crate::collision::World;
 use crate::error::Result;
 use crate::robot::{ArmGroup, CollisionModel, Robot, RobotCollider, Srdf};
-use crate::space::{Arm, ByEmbedding};
+use crate::space::Arm;
 use crate::validity::ArmValidity;
 use std::sync::Arc;
 
@@ -89,10 +89,8 @@ impl ArmModel {
         robot: &Arc<Robot>,
         group: ArmGroup,
         template: Vec<f64>,
-    ) -> Result<ByEmbedding<Arm>> {
-        Ok(ByEmbedding(
-            Arm::new(robot.clone(), group)?.with_template(template)?,
-        ))
+    ) -> Result<Arm> {
+        Arm::new(robot.clone(), group)?.with_template(template)
     }
 
     /// Self- and world-collision checks of `arm` among `world`.
@@ -107,6 +105,6 @@ impl ArmModel {
 }
 
 /// The names of the joints an arm state's coordinates are positions of.
-pub(super) fn joint_names(arm: &ByEmbedding<Arm>) -> Vec<String> {
+pub(super) fn joint_names(arm: &Arm) -> Vec<String> {
     arm.joint_names()
 }

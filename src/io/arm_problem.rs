@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::io::AnyProblem;
 use crate::problem::{MotionCheck, PlannerParams, Problem};
 use crate::robot::{ArmGroup, Robot, Srdf};
-use crate::space::{Arm, ByEmbedding, StateSpace};
+use crate::space::{Arm, StateSpace};
 use crate::validity::{ArmValidity, RakeMotion};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -215,7 +215,7 @@ impl ArmRobot {
         query: &ArmQuery,
         obstacles: Vec<PlacedShape>,
         params: PlannerParams,
-    ) -> Result<Problem<ByEmbedding<Arm>>> {
+    ) -> Result<Problem<Arm>> {
         let world = Arc::new(World::from_specs(&obstacles, Path::new("."))?);
         let space = self
             .model
@@ -235,12 +235,12 @@ impl ArmRobot {
 /// ([`RakeMotion`]; the same states at the same resolution as the default validator).
 fn arm_problem(
     name: impl Into<String>,
-    space: ByEmbedding<Arm>,
+    space: Arm,
     validity: ArmValidity,
     start: Vec<f64>,
     goal: Vec<f64>,
     params: PlannerParams,
-) -> Result<Problem<ByEmbedding<Arm>>> {
+) -> Result<Problem<Arm>> {
     let simd = validity.simd().cloned();
     let problem = Problem::new(name, space, validity, start, goal, params)?;
     Ok(match simd {
@@ -271,7 +271,7 @@ fn rename(e: Error, what: &str) -> Error {
 
 /// The scene of an arm problem (for results and viewers).
 fn arm_scene(
-    problem: &Problem<ByEmbedding<Arm>>,
+    problem: &Problem<Arm>,
     robot: RobotSpec,
     shapes: Vec<PlacedShape>,
     query: &ArmQuery,
@@ -305,7 +305,7 @@ pub(super) fn build_arm(
     base: &Path,
     obstacles: Vec<PlacedShape>,
     warnings: &mut Vec<String>,
-) -> Result<Problem<ByEmbedding<Arm>>> {
+) -> Result<Problem<Arm>> {
     if file.planner.motion == MotionCheck::Continuous {
         return Err(invalid(
             "planner.motion = \"continuous\" is for se2/se3; an arm checks motions discretely"
@@ -358,6 +358,6 @@ pub(super) fn build_arm(
 }
 
 /// The names of the joints an arm state's coordinates are positions of.
-pub(super) fn joint_names(arm: &ByEmbedding<Arm>) -> Vec<String> {
+pub(super) fn joint_names(arm: &Arm) -> Vec<String> {
     super::arm_model::joint_names(arm)
 }

@@ -5,7 +5,7 @@ use crate::collision::{Body, PlacedShape, World};
 use crate::error::{Error, Result};
 use crate::problem::MotionCheck;
 use crate::problem::{PlannerParams, Problem};
-use crate::space::{Arm, ByEmbedding, Klein, Mobius, Plane, Se2, Se3, Sphere, StateSpace, Torus};
+use crate::space::{Arm, Klein, Mobius, Plane, Se2, Se3, Sphere, StateSpace, Torus};
 use crate::validity::{
     Ball, Circle, ContinuousMotion, PlaneObstacles, Polygon, RigidValidity, SurfaceObstacles,
 };
@@ -199,7 +199,7 @@ pub enum AnyProblem {
     Se3(Problem<Se3>),
     /// A URDF arm (joint space of a planning group), its paths compared by where the end
     /// effector goes.
-    Arm(Problem<ByEmbedding<Arm>>),
+    Arm(Problem<Arm>),
 }
 
 impl AnyProblem {

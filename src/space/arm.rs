@@ -3,7 +3,7 @@
 use crate::error::{Error, Result};
 use crate::robot::{ArmGroup, JointKind, Robot, forward_kinematics_into};
 use crate::space::se2::{check_coordinates, wrap_pi};
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use nalgebra::Isometry3;
 use rand::RngExt;
 use std::cell::RefCell;
@@ -20,7 +20,8 @@ pub type ArmState = Vec<f64>;
 /// Distance is weighted Euclidean, `sqrt(Σ (wᵢ·Δᵢ)²)` (all weights 1 unless set).
 /// Joints outside the group stay at the values of a full configuration *template*
 /// (e.g. the Panda's fingers at the request's values). `embed` is the world position of
-/// the group's tip link, so the points of arm results trace the end effector.
+/// the group's tip link, so the points of arm results trace the end effector; it is
+/// also the arm's [`position`](StateSpace::position), by which modes are told apart.
 ///
 /// ```
 /// use pathmodes::prelude::*;
@@ -38,6 +39,8 @@ pub type ArmState = Vec<f64>;
 /// let d = arm.distance(&vec![3.0], &vec![-3.0]);
 /// assert!((d - (std::f64::consts::TAU - 6.0)).abs() < 1e-12);
 /// assert_eq!(arm.kind(), "arm");
+/// // Paths are compared by where the tool is: at angle 0 it sits on the base.
+/// assert_eq!(arm.position(&vec![0.0]), Some(arm.embed(&vec![0.0])));
 /// ```
 #[derive(Clone, Debug)]
 pub struct Arm {
@@ -270,12 +273,6 @@ impl StateSpace for Arm {
             .sqrt()
     }
 
-    fn measure(&self) -> f64 {
-        (0..self.variables.len())
-            .map(|i| self.weights[i] * (self.bounds[i][1] - self.bounds[i][0]))
-            .product()
-    }
-
     fn enforce_bounds(&self, s: &mut ArmState) {
         for (i, x) in s.iter_mut().enumerate() {
             *x = if self.wraps[i] {
@@ -308,6 +305,15 @@ impl StateSpace for Arm {
         })
     }
 
+    /// The end effector's point, [`embed`](StateSpace::embed): two arm paths are one mode
+    /// (under `mode_distance = "position"`, the default) when their end effectors go the
+    /// same way, and the optimizer's locality test measures an edit by how far it moves
+    /// the end effector — as rigid bodies are compared by their origins. (Joint-space
+    /// distances would call two paths that differ only in a wrist turn two modes.)
+    fn position(&self, s: &ArmState) -> Option<[f64; 3]> {
+        Some(self.embed(s))
+    }
+
     fn coordinates(&self, s: &ArmState) -> Vec<f64> {
         s.clone()
     }
@@ -315,5 +321,13 @@ impl StateSpace for Arm {
     fn state_from_coordinates(&self, c: &[f64]) -> Result<ArmState> {
         check_coordinates(self.kind(), c, self.variables.len())?;
         Ok(c.to_vec())
+    }
+}
+
+impl Measure for Arm {
+    fn measure(&self) -> f64 {
+        (0..self.variables.len())
+            .map(|i| self.weights[i] * (self.bounds[i][1] - self.bounds[i][0]))
+            .product()
     }
 }

@@ -1,7 +1,7 @@
 //! State spaces: the [`StateSpace`] trait and its implementations.
 
 mod arm;
-mod by_embedding;
+mod measure;
 mod se2;
 mod se3;
 mod state_space;
@@ -10,7 +10,7 @@ pub mod surface;
 pub mod sanity;
 
 pub use arm::{Arm, ArmState};
-pub use by_embedding::ByEmbedding;
+pub use measure::Measure;
 pub(crate) use se2::wrap_pi;
 pub use se2::{Se2, Se2State};
 pub use se3::{Se3, Se3State};

@@ -1,4 +1,5 @@
-//! Reusable consistency checks for [`StateSpace`] implementations.
+//! Reusable consistency checks for [`StateSpace`] implementations (and their
+//! [`Measure`]).
 //!
 //! [`check_space`] tests the metric axioms, interpolation, sampling, bounds and the
 //! coordinate round trip on random states; [`check_gluing`] tests that states a space
@@ -15,7 +16,7 @@
 //! assert!(sanity::check_gluing(&torus, &[(vec![0.0, 1.0], vec![1.0, 1.0], 0.0)], 1e-12).is_err());
 //! ```
 
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::{RngExt, SeedableRng};
 
 /// Relative tolerance of the checks, as a fraction of the space's maximum extent.
@@ -46,7 +47,7 @@ macro_rules! ensure {
 ///   and is idempotent;
 /// - `sample_near(a, r)` is in bounds and within `r` of `a`, for small and large `r`;
 /// - `state_from_coordinates(coordinates(a))` is `a` up to rounding; a wrong count or a NaN is rejected.
-pub fn check_space<S: StateSpace>(space: &S, seed: u64, trials: usize) -> Result<(), String> {
+pub fn check_space<S: Measure>(space: &S, seed: u64, trials: usize) -> Result<(), String> {
     let kind = space.kind();
     let extent = space.maximum_extent();
     let measure = space.measure();

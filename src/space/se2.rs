@@ -1,7 +1,7 @@
 //! SE(2): a rigid body moving in a horizontal plane at a fixed height.
 
 use crate::error::{Error, Result};
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::RngExt;
 use std::f64::consts::{PI, TAU};
 
@@ -204,11 +204,6 @@ impl StateSpace for Se2 {
         (x1 - x0).hypot(y1 - y0) + self.rotation_weight * PI
     }
 
-    fn measure(&self) -> f64 {
-        let [[x0, x1], [y0, y1]] = self.bounds;
-        (x1 - x0) * (y1 - y0) * TAU * self.rotation_weight
-    }
-
     fn enforce_bounds(&self, s: &mut Se2State) {
         for (c, [lo, hi]) in s.iter_mut().zip(self.bounds) {
             *c = c.clamp(lo, hi);
@@ -242,5 +237,12 @@ impl StateSpace for Se2 {
     fn state_from_coordinates(&self, c: &[f64]) -> Result<Se2State> {
         check_coordinates(self.kind(), c, 3)?;
         Ok([c[0], c[1], c[2]])
+    }
+}
+
+impl Measure for Se2 {
+    fn measure(&self) -> f64 {
+        let [[x0, x1], [y0, y1]] = self.bounds;
+        (x1 - x0) * (y1 - y0) * TAU * self.rotation_weight
     }
 }

@@ -3,7 +3,7 @@
 use super::se2::{check_bounds, check_coordinates, check_weight, in_ball};
 use crate::collision::rotation::{self, Quat};
 use crate::error::{Error, Result};
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::RngExt;
 use std::f64::consts::{PI, TAU};
 
@@ -138,13 +138,6 @@ impl StateSpace for Se3 {
         d2.sqrt() + self.rotation_weight * PI
     }
 
-    /// Volume of the box times the volume of SO(3) in the weighted angle metric,
-    /// `8π² w³`.
-    fn measure(&self) -> f64 {
-        let volume: f64 = self.bounds.iter().map(|[lo, hi]| hi - lo).product();
-        volume * 8.0 * PI * PI * self.rotation_weight.powi(3)
-    }
-
     fn enforce_bounds(&self, s: &mut Se3State) {
         for (c, [lo, hi]) in s.iter_mut().zip(self.bounds) {
             *c = c.clamp(lo, hi);
@@ -184,5 +177,14 @@ impl StateSpace for Se3 {
             message: format!("se3 state {c:?} has a zero quaternion; the identity is [0, 0, 0, 1]"),
         })?;
         Ok(with_quat([c[0], c[1], c[2]], q))
+    }
+}
+
+impl Measure for Se3 {
+    /// Volume of the box times the volume of SO(3) in the weighted angle metric,
+    /// `8π² w³`.
+    fn measure(&self) -> f64 {
+        let volume: f64 = self.bounds.iter().map(|[lo, hi]| hi - lo).product();
+        volume * 8.0 * PI * PI * self.rotation_weight.powi(3)
     }
 }

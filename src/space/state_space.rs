@@ -9,6 +9,11 @@ pub type PlannerRng = ChaCha8Rng;
 
 /// A space of states with a metric, a sampler and a 3-D picture of each state.
 ///
+/// The methods without a default are the ones the planner calls; what only the
+/// consistency checks need (the space's measure) is the separate [`Measure`](super::Measure)
+/// trait, and the two pose-space hooks ([`position`](Self::position),
+/// [`with_rotation_of`](Self::with_rotation_of)) default to "not a pose space".
+///
 /// Implementations must be *gluing-aware*: `distance` is the length of the shortest
 /// segment between two states (across seams and identifications), and `interpolate`
 /// walks along that same segment, so that
@@ -47,9 +52,6 @@ pub trait StateSpace: Send + Sync {
 
     /// The largest distance between two states of the space (its diameter).
     fn maximum_extent(&self) -> f64;
-
-    /// The space's measure (area of a surface, volume of a box).
-    fn measure(&self) -> f64;
 
     /// Bring a state into the space's canonical coordinate range (wrap angles, clamp).
     fn enforce_bounds(&self, state: &mut Self::State);

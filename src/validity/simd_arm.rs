@@ -5,7 +5,7 @@
 use super::{MotionValidity, StateValidity};
 use crate::collision::{SphereScene, World};
 use crate::robot::{RobotCollider, SphereArm, SphereScratch};
-use crate::space::{Arm, ArmState, ByEmbedding, StateSpace, wrap_pi};
+use crate::space::{Arm, ArmState, StateSpace, wrap_pi};
 use std::cell::RefCell;
 use std::sync::Arc;
 use wide::f32x8;
@@ -159,20 +159,6 @@ impl RakeMotion {
     pub fn new(simd: Arc<SimdArm>, resolution: f64) -> Self {
         Self { simd, resolution }
     }
-
-    fn check_segment(
-        &self,
-        distance: f64,
-        validity: &dyn StateValidity<ArmState>,
-        a: &ArmState,
-        b: &ArmState,
-    ) -> bool {
-        if !validity.is_valid(b) {
-            return false;
-        }
-        let segments = (distance / self.resolution).ceil() as usize;
-        self.simd.interior_free(a, b, segments)
-    }
 }
 
 impl MotionValidity<Arm> for RakeMotion {
@@ -183,27 +169,11 @@ impl MotionValidity<Arm> for RakeMotion {
         a: &ArmState,
         b: &ArmState,
     ) -> bool {
-        self.check_segment(space.distance(a, b), validity, a, b)
-    }
-
-    fn resolution(&self) -> f64 {
-        self.resolution
-    }
-
-    fn name(&self) -> &'static str {
-        "discrete"
-    }
-}
-
-impl MotionValidity<ByEmbedding<Arm>> for RakeMotion {
-    fn check(
-        &self,
-        space: &ByEmbedding<Arm>,
-        validity: &dyn StateValidity<ArmState>,
-        a: &ArmState,
-        b: &ArmState,
-    ) -> bool {
-        self.check_segment(space.distance(a, b), validity, a, b)
+        if !validity.is_valid(b) {
+            return false;
+        }
+        let segments = (space.distance(a, b) / self.resolution).ceil() as usize;
+        self.simd.interior_free(a, b, segments)
     }
 
     fn resolution(&self) -> f64 {

@@ -3,7 +3,7 @@
 use super::area::{wrap_angle, wrap_counting, wrap_difference};
 use super::{AreaSampler, Parametrization, Point2, point2_from};
 use crate::error::Result;
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::RngExt;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -146,10 +146,6 @@ impl StateSpace for Klein {
         FRAC_PI_2 * 5f64.sqrt()
     }
 
-    fn measure(&self) -> f64 {
-        self.sampler.area()
-    }
-
     fn enforce_bounds(&self, s: &mut Point2) {
         let (u, k) = wrap_counting(s[0], PI);
         let v = if k % 2 != 0 { PI - s[1] } else { s[1] };
@@ -170,6 +166,12 @@ impl StateSpace for Klein {
 
     fn state_from_coordinates(&self, c: &[f64]) -> Result<Point2> {
         point2_from(self.kind(), c)
+    }
+}
+
+impl Measure for Klein {
+    fn measure(&self) -> f64 {
+        self.sampler.area()
     }
 }
 

@@ -3,7 +3,7 @@
 use super::area::{wrap_counting, wrap_difference};
 use super::{AreaSampler, Parametrization, Point2, point2_from};
 use crate::error::{Error, Result};
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::RngExt;
 use std::f64::consts::{PI, TAU};
 
@@ -170,10 +170,6 @@ impl StateSpace for Mobius {
         PI + w * w / PI
     }
 
-    fn measure(&self) -> f64 {
-        self.sampler.area()
-    }
-
     fn enforce_bounds(&self, s: &mut Point2) {
         let (u, k) = wrap_counting(s[0], TAU);
         let v = if k % 2 != 0 { -s[1] } else { s[1] };
@@ -196,6 +192,12 @@ impl StateSpace for Mobius {
 
     fn state_from_coordinates(&self, c: &[f64]) -> Result<Point2> {
         point2_from(self.kind(), c)
+    }
+}
+
+impl Measure for Mobius {
+    fn measure(&self) -> f64 {
+        self.sampler.area()
     }
 }
 

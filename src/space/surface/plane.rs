@@ -2,7 +2,7 @@
 
 use super::{Point2, point2_from};
 use crate::error::{Error, Result};
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::RngExt;
 
 /// The rectangle `[x0, x1] × [y0, y1]` with the Euclidean metric.
@@ -81,11 +81,6 @@ impl StateSpace for Plane {
         (x1 - x0).hypot(y1 - y0)
     }
 
-    fn measure(&self) -> f64 {
-        let [[x0, x1], [y0, y1]] = self.bounds;
-        (x1 - x0) * (y1 - y0)
-    }
-
     fn enforce_bounds(&self, s: &mut Point2) {
         for (c, [lo, hi]) in s.iter_mut().zip(self.bounds) {
             *c = c.clamp(lo, hi);
@@ -108,5 +103,12 @@ impl StateSpace for Plane {
 
     fn state_from_coordinates(&self, c: &[f64]) -> Result<Point2> {
         point2_from(self.kind(), c)
+    }
+}
+
+impl Measure for Plane {
+    fn measure(&self) -> f64 {
+        let [[x0, x1], [y0, y1]] = self.bounds;
+        (x1 - x0) * (y1 - y0)
     }
 }

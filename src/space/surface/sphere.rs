@@ -2,7 +2,7 @@
 
 use super::{Parametrization, point2_from};
 use crate::error::{Error, Result};
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::RngExt;
 use std::f64::consts::{PI, TAU};
 
@@ -204,10 +204,6 @@ impl StateSpace for Sphere {
         PI * self.radius
     }
 
-    fn measure(&self) -> f64 {
-        4.0 * PI * self.radius * self.radius
-    }
-
     fn enforce_bounds(&self, s: &mut SpherePoint) {
         // Renormalize only when needed, so that in-bounds states stay bit-identical.
         if !self.satisfies_bounds(s) {
@@ -230,6 +226,12 @@ impl StateSpace for Sphere {
     fn state_from_coordinates(&self, c: &[f64]) -> Result<SpherePoint> {
         let [theta, phi] = point2_from(self.kind(), c)?;
         Ok(SpherePoint::from_angles(theta, phi))
+    }
+}
+
+impl Measure for Sphere {
+    fn measure(&self) -> f64 {
+        4.0 * PI * self.radius * self.radius
     }
 }
 

@@ -3,7 +3,7 @@
 use super::area::{wrap_angle, wrap_difference};
 use super::{AreaSampler, Parametrization, Point2, point2_from};
 use crate::error::{Error, Result};
-use crate::space::{PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace};
 use rand::RngExt;
 use std::f64::consts::{PI, SQRT_2, TAU};
 
@@ -124,10 +124,6 @@ impl StateSpace for Torus {
         PI * SQRT_2
     }
 
-    fn measure(&self) -> f64 {
-        4.0 * PI * PI * self.geometry.major * self.geometry.minor
-    }
-
     fn enforce_bounds(&self, s: &mut Point2) {
         *s = [wrap_angle(s[0]), wrap_angle(s[1])];
     }
@@ -146,6 +142,12 @@ impl StateSpace for Torus {
 
     fn state_from_coordinates(&self, c: &[f64]) -> Result<Point2> {
         point2_from(self.kind(), c)
+    }
+}
+
+impl Measure for Torus {
+    fn measure(&self) -> f64 {
+        4.0 * PI * PI * self.geometry.major * self.geometry.minor
     }
 }
 
