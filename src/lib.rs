@@ -22,6 +22,7 @@ pub use problem::{PlannerParams, Problem};
 
 /// The traits a user needs in scope.
 pub mod prelude {
+    pub use crate::modes::StopCondition;
     pub use crate::optimize::PathOptimizer;
     pub use crate::space::{Measure, StateSpace};
     pub use crate::validity::StateValidity;

@@ -1,6 +1,9 @@
 //! [`Estimator`]: the multi-mode estimation loop (roadmap ⇄ mode database ⇄ optimizer).
 
-use super::{Estimate, ModeDatabase, Progress, Termination};
+use super::{
+    Converged, Estimate, Interrupt, IterationLimit, ModeDatabase, Progress, RunStatus,
+    StopCondition, TimeLimit,
+};
 use crate::optimize::{PathOptimizer, Simplifier};
 use crate::planners::{RrtConnect, SeedPlanner};
 use crate::problem::Problem;
@@ -8,7 +11,7 @@ use crate::roadmap::{PairLimits, SparseRoadmap};
 use crate::space::{PlannerRng, StateSpace};
 use rand::SeedableRng;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// Roadmaps larger than this get no pair sweep: its all-pairs distances take
@@ -39,7 +42,8 @@ type ProgressObserver<'a> = Box<dyn Fn(&Progress) + Send + Sync + 'a>;
 pub struct Estimator<'a, S: StateSpace> {
     problem: &'a Problem<S>,
     optimizer: Box<dyn PathOptimizer<S> + 'a>,
-    interrupt: Option<Arc<AtomicBool>>,
+    interrupt: Option<Interrupt>,
+    stop: Option<Box<dyn StopCondition + 'a>>,
     progress: Option<ProgressObserver<'a>>,
 }
 
@@ -50,6 +54,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             problem,
             optimizer: Box::new(Simplifier::default()),
             interrupt: None,
+            stop: None,
             progress: None,
         }
     }
@@ -62,8 +67,50 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
 
     /// Stop (and return what was found) as soon as `flag` becomes true.
     pub fn with_interrupt(mut self, flag: Arc<AtomicBool>) -> Self {
-        self.interrupt = Some(flag);
+        self.interrupt = Some(Interrupt(flag));
         self
+    }
+
+    /// Also stop (and return what was found) when `condition` fires; it is asked after
+    /// the estimator's own conditions (see [`Estimator::stop_condition`]), so its reason
+    /// is reported when no other condition fires at the same time. Conditions are asked
+    /// before each round and each roadmap sample, so a round of parallel optimizer steps
+    /// that has begun ends first (only [`PlannerParams::max_iterations`] also sizes the
+    /// rounds so as to stop on the exact count).
+    ///
+    /// [`PlannerParams::max_iterations`]: crate::problem::PlannerParams::max_iterations
+    ///
+    /// ```
+    /// use pathmodes::modes::{Estimator, IterationLimit, Termination};
+    /// use pathmodes::problem::{PlannerParams, Problem};
+    /// use pathmodes::space::Plane;
+    /// use pathmodes::validity::PlaneObstacles;
+    /// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+    /// let p = Problem::new("open", plane, PlaneObstacles::default(), [1.0, 5.0], [9.0, 5.0],
+    ///     PlannerParams::default()).unwrap();
+    /// let estimate = Estimator::new(&p).with_stop(IterationLimit(50)).run();
+    /// assert_eq!(estimate.termination, Termination::Iterations);
+    /// assert!(estimate.iterations >= 50);
+    /// ```
+    pub fn with_stop(mut self, condition: impl StopCondition + 'a) -> Self {
+        self.stop = Some(Box::new(condition));
+        self
+    }
+
+    /// When a run stops: [`Converged`], else the interrupt flag, the problem's iteration
+    /// cap ([`PlannerParams::max_iterations`]), its time limit
+    /// ([`PlannerParams::time_limit`]) and the condition of [`Estimator::with_stop`], asked
+    /// in this order (the first that fires gives the run's [`Termination`](super::Termination)).
+    ///
+    /// [`PlannerParams::max_iterations`]: crate::problem::PlannerParams::max_iterations
+    /// [`PlannerParams::time_limit`]: crate::problem::PlannerParams::time_limit
+    pub fn stop_condition(&self) -> impl StopCondition + '_ {
+        let params = &self.problem.params;
+        Converged
+            .or(self.interrupt.as_ref())
+            .or(params.max_iterations.map(IterationLimit))
+            .or(params.time_limit.map(TimeLimit))
+            .or(self.stop.as_deref())
     }
 
     /// Call `observer` once per iteration with a snapshot of the run (for progress bars;
@@ -73,11 +120,22 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         self
     }
 
-    /// Run until converged, the time limit, the iteration cap or an interrupt.
+    /// Run until converged, the time limit, the iteration cap or an interrupt (or the
+    /// condition of [`Estimator::with_stop`]): until [`Estimator::stop_condition`] fires.
     pub fn run(&self) -> Estimate<S> {
         let problem = self.problem;
         let params = &problem.params;
         let started = Instant::now();
+        let stop = self.stop_condition();
+        // Convergence is known only where the loop works it out; everywhere else the
+        // condition is asked about the budget (time, iterations, interrupt).
+        let stop_now = |iterations: u64| {
+            stop.check(&RunStatus {
+                started,
+                iterations,
+                converged: false,
+            })
+        };
         let mut roadmap = SparseRoadmap::new(problem);
         let mut database = ModeDatabase::new(problem);
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
@@ -103,7 +161,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             }
         };
         let termination = loop {
-            if let Some(t) = self.stop_condition(started, iterations) {
+            if let Some(t) = stop_now(iterations) {
                 break t;
             }
             let roadmap_done = roadmap.converged();
@@ -116,15 +174,15 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                     const BATCH: usize = 16;
                     let vertices = roadmap.stats().vertices;
                     let stopped = (0..vertices).step_by(BATCH).find_map(|first| {
-                        let stop = self.stop_condition(started, iterations);
-                        if stop.is_none() {
+                        let reason = stop_now(iterations);
+                        if reason.is_none() {
                             let proposals: Vec<_> = (first..(first + BATCH).min(vertices))
                                 .filter_map(|v| roadmap.sweep_through(problem, v))
                                 .collect();
                             note_first_path(&proposals);
                             database.propose_all(problem, &*self.optimizer, proposals);
                         }
-                        stop
+                        reason
                     });
                     if let Some(t) = stopped {
                         break t;
@@ -145,7 +203,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                         let mut pairs = pairs.into_iter().peekable();
                         let mut stopped = None;
                         while pairs.peek().is_some() {
-                            stopped = self.stop_condition(started, iterations);
+                            stopped = stop_now(iterations);
                             if stopped.is_some() {
                                 break;
                             }
@@ -158,8 +216,13 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                     }
                 }
             }
-            if roadmap_done && database.all_converged() {
-                break Termination::Converged;
+            let converged = roadmap_done && database.all_converged();
+            if let Some(t) = stop.check(&RunStatus {
+                started,
+                iterations,
+                converged,
+            }) {
+                break t;
             }
             // One round: every open mode gets an optimizer iteration (in parallel) while
             // the roadmap draws as many samples (at least one while it grows), so that
@@ -181,10 +244,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                 let mut drawn = 0;
                 // Stop conditions are polled per sample: a round on a slow roadmap must not
                 // delay an interrupt.
-                while drawn < samples
-                    && !roadmap.converged()
-                    && self.stop_condition(started, iterations).is_none()
-                {
+                while drawn < samples && !roadmap.converged() && stop_now(iterations).is_none() {
                     proposals.extend(roadmap.step(problem, rng).proposals);
                     drawn += 1;
                 }
@@ -220,28 +280,6 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             iterations,
             first_path_s,
         }
-    }
-
-    fn stop_condition(&self, started: Instant, iterations: u64) -> Option<Termination> {
-        let params = &self.problem.params;
-        if self
-            .interrupt
-            .as_ref()
-            .is_some_and(|f| f.load(Ordering::Relaxed))
-        {
-            return Some(Termination::Interrupted);
-        }
-        if params.max_iterations.is_some_and(|cap| iterations >= cap) {
-            return Some(Termination::Iterations);
-        }
-        // Reading the clock costs ~20 ns; checking it every iteration is fine.
-        if params
-            .time_limit
-            .is_some_and(|limit| started.elapsed().as_secs_f64() >= limit)
-        {
-            return Some(Termination::TimeLimit);
-        }
-        None
     }
 }
 

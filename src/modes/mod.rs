@@ -1,4 +1,4 @@
-//! The mode database, path equivalence, and the estimator loop.
+//! The mode database, path equivalence, and the estimator loop with its stop conditions.
 
 mod compress;
 mod database;
@@ -9,6 +9,7 @@ mod mode;
 mod mode_set;
 mod path_check;
 mod progress;
+mod stop;
 mod synthetic;
 mod termination;
 
@@ -22,5 +23,8 @@ pub use mode::Mode;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
 pub use path_check::check_recorded_path;
 pub use progress::Progress;
+pub use stop::{
+    And, Converged, Interrupt, IterationLimit, Or, RunStatus, StopCondition, StopFn, TimeLimit,
+};
 pub use synthetic::{PerturbOptions, perturbed_paths};
 pub use termination::Termination;

@@ -2,8 +2,9 @@
 
 use serde::{Deserialize, Serialize};
 
-/// The condition that ended a run. Every run returns what it found so far, whatever
-/// stopped it (the estimator is anytime).
+/// The condition that ended a run: the reason the [`StopCondition`](super::StopCondition)
+/// that fired gives. Every run returns what it found so far, whatever stopped it (the
+/// estimator is anytime).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Termination {
@@ -32,5 +33,24 @@ impl Termination {
 impl std::fmt::Display for Termination {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.as_str())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_names_are_the_display_names() {
+        use Termination::*;
+        for (t, name) in [
+            (Converged, "converged"),
+            (TimeLimit, "time_limit"),
+            (Iterations, "iterations"),
+            (Interrupted, "interrupted"),
+        ] {
+            assert_eq!(t.as_str(), name);
+            assert_eq!(serde_json::to_string(&t).unwrap(), format!("\"{name}\""));
+        }
     }
 }
