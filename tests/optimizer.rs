@@ -412,7 +412,7 @@ fn timing_per_iteration() {
         println!(
             "max_segment_fraction {}: first iteration on a {}-vertex jagged path {:?}; \
              next 100 iterations {:?} each, ending with {} vertices",
-            simplifier.max_segment_fraction,
+            simplifier.passes.subdivide.max_segment_fraction,
             vertices / n,
             first / n_first,
             later / n_later,
@@ -421,10 +421,9 @@ fn timing_per_iteration() {
     };
     time(&Simplifier::default());
     // Finer subdivision, so that converged paths keep about 50 vertices.
-    time(&Simplifier {
-        max_segment_fraction: 0.015,
-        ..Simplifier::default()
-    });
+    let mut finer = Simplifier::default();
+    finer.passes.subdivide.max_segment_fraction = 0.015;
+    time(&finer);
 }
 
 /// On a curved surface with a ball obstacle away from the geodesic between start and

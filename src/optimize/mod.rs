@@ -1,9 +1,12 @@
 //! Single-mode path optimizers: the [`PathOptimizer`] trait and the simplifier built of
-//! small passes, one per file.
+//! small [`Pass`]es, one per file.
 
 mod optimizer;
+mod pass;
 pub mod passes;
+mod pipeline;
 mod simplifier;
 
 pub use optimizer::PathOptimizer;
+pub use pass::{Pass, PassContext};
 pub use simplifier::Simplifier;

@@ -1,7 +1,7 @@
 //! [`Simplifier`]: the default single-mode optimizer, composed of the [`passes`].
 
-use super::PathOptimizer;
-use super::passes::{collapse, cut_corners, perturb, reduce, shortcut, smooth, subdivide, untwist};
+use super::passes::Pipeline;
+use super::{PassContext, PathOptimizer};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::SeedableRng;
@@ -10,18 +10,19 @@ use rand::SeedableRng;
 /// paper's authors used it: one [`iterate`](PathOptimizer::iterate) runs, on the path's
 /// length in the space's metric,
 ///
-/// 0. [`untwist`] (pose spaces only: the body's orientation re-interpolated along pieces
+/// 0. [`Untwist`] (pose spaces only: the body's orientation re-interpolated along pieces
 ///    of the path, positions kept);
-/// 1. [`collapse`] (loops between close vertices) and [`reduce`] (string pulling);
-/// 2. [`subdivide`] (segments longer than `max_segment_fraction` × extent, at most
+/// 1. [`Collapse`] (loops between close vertices) and [`Reduce`] (string pulling);
+/// 2. [`Subdivide`] (segments longer than `max_segment_fraction` × extent, at most
 ///    `max_vertices` vertices), which gives the next passes vertices to move and keeps the
 ///    segments they re-check short;
-/// 3. [`shortcut`] (random, also between points inside segments), [`cut_corners`]
-///    (deterministic partial shortcuts around each bend), [`smooth`] (vertices toward
-///    their neighbours' midpoint) and [`perturb`] (random moves with a radius shrinking
-///    from [`PlannerParams::perturb_fraction`] × extent to `perturb_shrink` of that);
-/// 4. [`reduce`] again.
+/// 3. [`Shortcut`] (random, also between points inside segments), [`CutCorners`]
+///    (deterministic partial shortcuts around each bend), [`Smooth`] (vertices toward
+///    their neighbours' midpoint) and [`Perturb`] (random moves with a radius shrinking
+///    from [`PlannerParams::perturb_fraction`] × extent to `shrink` of that);
+/// 4. [`Reduce`] again.
 ///
+/// These are the fields of [`Pipeline`], in its order; each holds its pass's options.
 /// Each pass (public in [`passes`](super::passes), for other compositions) keeps the end
 /// points, motion-checks every segment it creates and never increases the cost. On top
 /// of that `iterate` checks the result as a whole and returns
@@ -30,8 +31,8 @@ use rand::SeedableRng;
 /// [`PlannerRng`] seeded with the `seed` argument, so the result depends only on the
 /// path, the seed and the problem.
 ///
-/// The work per iteration is bounded by the knobs below (numbers of attempts and sweeps,
-/// and the vertex cap). Vertices that subdivision put on straight stretches stay there
+/// The work per iteration is bounded by the passes' options (numbers of attempts and
+/// sweeps) and the vertex cap. Vertices that subdivision put on straight stretches stay there
 /// (dropping them would only make the next iteration add them again), so a converged
 /// path has about `length / (max_segment_fraction × extent)` vertices plus those where it
 /// bends.
@@ -60,68 +61,34 @@ use rand::SeedableRng;
 /// ```
 ///
 /// [`PlannerParams::perturb_fraction`]: crate::problem::PlannerParams::perturb_fraction
+/// [`Untwist`]: super::passes::Untwist
+/// [`Collapse`]: super::passes::Collapse
+/// [`Reduce`]: super::passes::Reduce
+/// [`Subdivide`]: super::passes::Subdivide
+/// [`Shortcut`]: super::passes::Shortcut
+/// [`CutCorners`]: super::passes::CutCorners
+/// [`Smooth`]: super::passes::Smooth
+/// [`Perturb`]: super::passes::Perturb
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simplifier {
-    /// Random shortcut attempts per iteration.
-    pub shortcut_attempts: usize,
-    /// Largest arc-length distance between the two ends of a shortcut, as a fraction of
-    /// the path's length (OMPL's `rangeRatio`).
-    pub shortcut_range: f64,
-    /// Shortcut ends closer than this fraction of the path's length to a vertex snap to
-    /// it (OMPL's `snapToVertex`).
-    pub shortcut_snap: f64,
-    /// Random perturbation attempts per iteration.
-    pub perturb_attempts: usize,
-    /// The perturbation radius shrinks, within an iteration, from
-    /// `perturb_fraction` × extent down to this fraction of it.
-    pub perturb_shrink: f64,
-    /// Sweeps of the smoothing pass per iteration.
-    pub smooth_rounds: usize,
-    /// Halvings of the smoothing step: a vertex moves at least `2^-smooth_halvings` of the
-    /// way to its neighbours' midpoint, or not at all.
-    pub smooth_halvings: u32,
-    /// Segments longer than this fraction of the space's maximum extent are subdivided.
-    pub max_segment_fraction: f64,
-    /// Subdivision never grows the path beyond this many vertices.
-    pub max_vertices: usize,
-    /// A corner is cut only when that gains more than this fraction of the space's
-    /// maximum extent (which keeps the number of vertices along curved obstacles
-    /// moderate).
-    pub cut_min_gain: f64,
-    /// Corners are cut at no less than this fraction of the space's maximum extent from
-    /// the vertex.
-    pub cut_min_length: f64,
+    /// The passes, in the order they run, each with its options.
+    pub passes: Pipeline,
     /// Largest change one edit may make to the path (symmetric Hausdorff distance between
     /// the old and the new piece), as a fraction of the problem's ε. This keeps the
     /// optimizer local: a long shortcut that would carry the path to the other side of an
     /// obstacle (another mode) is refused, so every proposal converges within its own
     /// basin. 0 (or infinity) allows any edit, as OMPL's simplifier does.
     pub max_deviation: f64,
-    /// Vertices closer than this fraction of the space's maximum extent are candidates
-    /// for collapsing the detour between them.
-    pub collapse_fraction: f64,
-    /// Whether to run [`untwist`] first (pose spaces only; a no-op elsewhere), which
-    /// straightens the body's orientation along the path without moving its positions.
-    pub untwist: bool,
+    /// Subdivision and corner cutting never grow the path beyond this many vertices.
+    pub max_vertices: usize,
 }
 
 impl Default for Simplifier {
     fn default() -> Self {
         Self {
-            shortcut_attempts: 20,
-            shortcut_range: 0.5,
-            shortcut_snap: 0.005,
-            perturb_attempts: 40,
-            perturb_shrink: 0.1,
-            smooth_rounds: 2,
-            smooth_halvings: 4,
-            max_segment_fraction: 0.05,
-            max_vertices: 100,
-            cut_min_gain: 1e-5,
-            cut_min_length: 1e-4,
-            collapse_fraction: 0.01,
+            passes: Pipeline::default(),
             max_deviation: 0.5,
-            untwist: true,
+            max_vertices: 100,
         }
     }
 }
@@ -134,49 +101,14 @@ impl Simplifier {
 
     /// One iteration without the final guard (every pass keeps the invariants itself).
     fn run_passes<S: StateSpace>(&self, problem: &Problem<S>, path: &mut Path<S>, seed: u64) {
-        let mut rng = PlannerRng::seed_from_u64(seed);
-        let extent = problem.space.maximum_extent();
-        let dev = self.max_deviation * problem.params.epsilon;
-        if self.untwist {
-            untwist(problem, path);
-        }
-        collapse(problem, path, self.collapse_fraction * extent, dev);
-        reduce(problem, path, dev);
-        subdivide(
+        let mut cx = PassContext {
             problem,
-            path,
-            self.max_segment_fraction * extent,
-            self.max_vertices,
-        );
-        shortcut(
-            problem,
-            path,
-            &mut rng,
-            self.shortcut_attempts,
-            self.shortcut_range,
-            self.shortcut_snap,
-            dev,
-        );
-        cut_corners(
-            problem,
-            path,
-            self.cut_min_gain * extent,
-            self.cut_min_length * extent,
-            self.max_vertices,
-            dev,
-        );
-        smooth(problem, path, self.smooth_rounds, self.smooth_halvings, dev);
-        let step = problem.params.perturb_fraction * extent;
-        perturb(
-            problem,
-            path,
-            &mut rng,
-            self.perturb_attempts,
-            step,
-            step * self.perturb_shrink,
-            dev,
-        );
-        reduce(problem, path, dev);
+            rng: PlannerRng::seed_from_u64(seed),
+            extent: problem.space.maximum_extent(),
+            max_deviation: self.max_deviation * problem.params.epsilon,
+            max_vertices: self.max_vertices,
+        };
+        self.passes.run(&mut cx, path);
     }
 }
 

@@ -1,6 +1,7 @@
 //! The collapse-close-vertices pass.
 
 use super::{cumulative, improves, within_deviation};
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -72,6 +73,26 @@ pub fn collapse<S: StateSpace>(
         i += 1;
     }
     before - path.len()
+}
+
+/// The [`collapse`] pass's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Collapse {
+    /// Vertices closer than this fraction of the space's maximum extent are candidates
+    /// for collapsing the detour between them.
+    pub fraction: f64,
+}
+
+impl Default for Collapse {
+    fn default() -> Self {
+        Self { fraction: 0.01 }
+    }
+}
+
+impl Pass for Collapse {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        collapse(cx.problem, path, self.fraction * cx.extent, cx.max_deviation)
+    }
 }
 
 #[cfg(test)]

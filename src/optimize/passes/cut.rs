@@ -1,6 +1,7 @@
 //! The corner-cutting pass.
 
 use super::{improves, on_check_grid, within_deviation};
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -93,6 +94,35 @@ pub fn cut_corners<S: StateSpace>(
         }
     }
     cuts
+}
+
+/// The [`cut_corners`] pass's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CutCorners {
+    /// A corner is cut only when that gains more than this fraction of the space's
+    /// maximum extent (which keeps the number of vertices along curved obstacles
+    /// moderate).
+    pub min_gain: f64,
+    /// Corners are cut at no less than this fraction of the space's maximum extent from
+    /// the vertex.
+    pub min_length: f64,
+}
+
+impl Default for CutCorners {
+    fn default() -> Self {
+        Self {
+            min_gain: 1e-5,
+            min_length: 1e-4,
+        }
+    }
+}
+
+impl Pass for CutCorners {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        let (min_gain, min_length) = (self.min_gain * cx.extent, self.min_length * cx.extent);
+        let (max_vertices, max_deviation) = (cx.max_vertices, cx.max_deviation);
+        cut_corners(cx.problem, path, min_gain, min_length, max_vertices, max_deviation)
+    }
 }
 
 #[cfg(test)]

@@ -11,6 +11,9 @@
 //!   spent on, and no churn caused by, moves that gain only rounding noise; the one
 //!   cost-neutral edit, splitting a segment, is allowed a relative slack of [`ROUNDING`].
 //!
+//! Each pass is a function of the path and its numbers (for compositions of one's own and
+//! tests) and a struct of its options implementing [`Pass`](super::Pass), which is how
+//! the [`Simplifier`](super::Simplifier) runs it, in the order of [`Pipeline`].
 //! Each pass returns how many edits it made. Passes that cut an existing segment
 //! ([`subdivide`], [`shortcut`], [`cut_corners`]) cut it at one of the states the motion
 //! validator checks on it, so that its pieces are checked where it was: a segment valid
@@ -21,37 +24,34 @@
 //! OMPL's, these passes keep the path collision-free but do not promise to keep its
 //! homotopy class.
 //!
-//! | pass | what it does |
-//! |---|---|
-//! | [`subdivide`] | splits long segments (bounded vertex count) |
-//! | [`perturb`] | random local moves of single vertices, shrinking radius |
-//! | [`shortcut`] | random shortcuts between points inside segments (OMPL's `shortcutPath`) |
-//! | [`reduce`] | drops redundant vertices: bisection, then a greedy string-pulling sweep |
-//! | [`collapse`] | cuts out loops between close vertices |
-//! | [`cut_corners`] | deterministic partial shortcuts around each bend |
-//! | [`smooth`] | moves vertices toward the midpoint of their neighbours |
-//! | [`untwist`] | pose spaces: re-interpolates the orientation along pieces, positions kept |
+//! | pass | options | what it does |
+//! |---|---|---|
+//! | [`untwist`] | [`Untwist`] | pose spaces: re-interpolates the orientation along pieces, positions kept |
+//! | [`collapse`] | [`Collapse`] | cuts out loops between close vertices |
+//! | [`reduce`] | [`Reduce`] | drops redundant vertices: bisection, then a greedy string-pulling sweep |
+//! | [`subdivide`] | [`Subdivide`] | splits long segments (bounded vertex count) |
+//! | [`shortcut`] | [`Shortcut`] | random shortcuts between points inside segments (OMPL's `shortcutPath`) |
+//! | [`cut_corners`] | [`CutCorners`] | deterministic partial shortcuts around each bend |
+//! | [`smooth`] | [`Smooth`] | moves vertices toward the midpoint of their neighbours |
+//! | [`perturb`] | [`Perturb`] | random local moves of single vertices, shrinking radius |
 //!
 //! [`Problem::check_motion`]: crate::problem::Problem::check_motion
 //! [`Problem::check_path`]: crate::problem::Problem::check_path
 
-mod collapse;
-mod cut;
-mod perturb;
-mod reduce;
-mod shortcut;
-mod smooth;
-mod subdivide;
-mod untwist;
-
-pub use collapse::collapse;
-pub use cut::cut_corners;
-pub use perturb::perturb;
-pub use reduce::{BISECT_BENDS, NEAR_DUPLICATE, reduce};
-pub use shortcut::shortcut;
-pub use smooth::smooth;
-pub use subdivide::subdivide;
-pub use untwist::untwist;
+// The simplifier's passes in the order one iteration runs them (see `Simplifier`). A new
+// pass is a file here with a `Pass` struct and one line in this list.
+crate::optimize::pipeline::pipeline! {
+    mod untwist: Untwist,
+    mod collapse: Collapse,
+    mod reduce: Reduce,
+    mod subdivide: Subdivide,
+    mod shortcut: Shortcut,
+    mod cut: CutCorners,
+    mod smooth: Smooth,
+    mod perturb: Perturb,
+    /// Run again last: the passes before it leave vertices that lie on straight lines.
+    final_reduce: Reduce,
+}
 
 /// Relative slack allowed, for floating-point rounding, when a cost-neutral edit (a split
 /// segment) is compared with what it replaces.
@@ -71,17 +71,6 @@ pub(crate) fn improves(new: f64, old: f64) -> bool {
     new < old - MIN_GAIN * old.abs()
 }
 
-/// The state a fraction `t` along the segment `a → b`, moved to the nearest of the states
-/// the motion validator checks on that segment (`k / n` of the way for `n` =
-/// ⌈length / resolution⌉, as [`MotionValidator::check`] does), unless that would be an
-/// end of the segment.
-///
-/// A piece of the segment cut there is checked at the segment's own check states (up to
-/// rounding), so a piece of a valid segment stays valid. This only makes cuts likelier to
-/// succeed: every piece is still motion-checked, and should the validator's scheme change,
-/// nothing but the success rate changes.
-///
-/// [`MotionValidator::check`]: crate::validity::MotionValidator::check
 /// Whether replacing the sub-path `old` by `new` (same end points) moves the path by at most
 /// `max_deviation` (symmetric Hausdorff distance). Every pass asks this before it edits, so
 /// one edit is a small deformation: it cannot jump to the far side of an obstacle wider than
@@ -137,6 +126,17 @@ pub(crate) fn cumulative<S: crate::space::StateSpace>(space: &S, path: &[S::Stat
     cum
 }
 
+/// The state a fraction `t` along the segment `a → b`, moved to the nearest of the states
+/// the motion validator checks on that segment (`k / n` of the way for `n` =
+/// ⌈length / resolution⌉, as [`MotionValidator::check`] does), unless that would be an
+/// end of the segment.
+///
+/// A piece of the segment cut there is checked at the segment's own check states (up to
+/// rounding), so a piece of a valid segment stays valid. This only makes cuts likelier to
+/// succeed: every piece is still motion-checked, and should the validator's scheme change,
+/// nothing but the success rate changes.
+///
+/// [`MotionValidator::check`]: crate::validity::MotionValidator::check
 pub(crate) fn on_check_grid<S: crate::space::StateSpace>(
     problem: &crate::problem::Problem<S>,
     a: &S::State,

@@ -1,6 +1,7 @@
 //! The perturb pass.
 
 use super::{improves, within_deviation};
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
@@ -90,6 +91,35 @@ pub fn perturb<S: StateSpace>(
         }
     }
     kept
+}
+
+/// The [`perturb`] pass's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Perturb {
+    /// Random perturbation attempts per iteration.
+    pub attempts: usize,
+    /// The radius shrinks, within an iteration, from
+    /// [`PlannerParams::perturb_fraction`] × extent down to this fraction of it.
+    ///
+    /// [`PlannerParams::perturb_fraction`]: crate::problem::PlannerParams::perturb_fraction
+    pub shrink: f64,
+}
+
+impl Default for Perturb {
+    fn default() -> Self {
+        Self {
+            attempts: 40,
+            shrink: 0.1,
+        }
+    }
+}
+
+impl Pass for Perturb {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        let step = cx.problem.params.perturb_fraction * cx.extent;
+        let (attempts, shrunk) = (self.attempts, step * self.shrink);
+        perturb(cx.problem, path, &mut cx.rng, attempts, step, shrunk, cx.max_deviation)
+    }
 }
 
 #[cfg(test)]

@@ -1,6 +1,7 @@
 //! The reduce-vertices pass.
 
 use super::{improves, within_deviation};
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -58,6 +59,16 @@ pub fn reduce<S: StateSpace>(
     }
     sweep(problem, path, max_deviation);
     n - path.len()
+}
+
+/// The [`reduce`] pass (no options).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Reduce;
+
+impl Pass for Reduce {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        reduce(cx.problem, path, cx.max_deviation)
+    }
 }
 
 /// [`reduce`] starts with a bisection phase when more vertices than this bend.

@@ -1,6 +1,7 @@
 //! The shortcut pass.
 
 use super::{cumulative, improves, on_check_grid, within_deviation};
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use rand::RngExt;
@@ -97,6 +98,36 @@ pub fn shortcut<S: StateSpace>(
         taken += 1;
     }
     taken
+}
+
+/// The [`shortcut`] pass's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shortcut {
+    /// Random shortcut attempts per iteration.
+    pub attempts: usize,
+    /// Largest arc-length distance between the two ends of a shortcut, as a fraction of
+    /// the path's length (OMPL's `rangeRatio`).
+    pub range: f64,
+    /// Shortcut ends closer than this fraction of the path's length to a vertex snap to
+    /// it (OMPL's `snapToVertex`).
+    pub snap: f64,
+}
+
+impl Default for Shortcut {
+    fn default() -> Self {
+        Self {
+            attempts: 20,
+            range: 0.5,
+            snap: 0.005,
+        }
+    }
+}
+
+impl Pass for Shortcut {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        let (attempts, range, snap) = (self.attempts, self.range, self.snap);
+        shortcut(cx.problem, path, &mut cx.rng, attempts, range, snap, cx.max_deviation)
+    }
 }
 
 /// A point on the path: a vertex, or a state inside segment `s` (from `path[s]`) at a

@@ -1,6 +1,7 @@
 //! The smoothing pass.
 
 use super::{improves, within_deviation};
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -83,6 +84,31 @@ pub fn smooth<S: StateSpace>(
         }
     }
     moves
+}
+
+/// The [`smooth`] pass's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Smooth {
+    /// Sweeps over the path per iteration.
+    pub rounds: usize,
+    /// Halvings of the step: a vertex moves at least `2^-halvings` of the way to its
+    /// neighbours' midpoint, or not at all.
+    pub halvings: u32,
+}
+
+impl Default for Smooth {
+    fn default() -> Self {
+        Self {
+            rounds: 2,
+            halvings: 4,
+        }
+    }
+}
+
+impl Pass for Smooth {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        smooth(cx.problem, path, self.rounds, self.halvings, cx.max_deviation)
+    }
 }
 
 #[cfg(test)]

@@ -1,6 +1,7 @@
 //! The subdivide pass.
 
 use super::{not_costlier, on_check_grid};
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -84,6 +85,29 @@ pub fn subdivide<S: StateSpace>(
     let inserted = out.len() - path.len();
     *path = out;
     inserted
+}
+
+/// The [`subdivide`] pass's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Subdivide {
+    /// Segments longer than this fraction of the space's maximum extent are subdivided
+    /// (up to [`PassContext::max_vertices`] vertices).
+    pub max_segment_fraction: f64,
+}
+
+impl Default for Subdivide {
+    fn default() -> Self {
+        Self {
+            max_segment_fraction: 0.05,
+        }
+    }
+}
+
+impl Pass for Subdivide {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        let max_segment = self.max_segment_fraction * cx.extent;
+        subdivide(cx.problem, path, max_segment, cx.max_vertices)
+    }
 }
 
 #[cfg(test)]

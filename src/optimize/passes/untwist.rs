@@ -1,6 +1,7 @@
 //! The untwist pass: straightens the orientation of a rigid body along its path.
 
 use super::improves;
+use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -70,6 +71,30 @@ pub fn untwist<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) -> usize
         }
     }
     replaced
+}
+
+/// The [`untwist`] pass's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Untwist {
+    /// Whether to run it (it is a no-op outside pose spaces anyway): it straightens the
+    /// body's orientation along the path without moving its positions.
+    pub enabled: bool,
+}
+
+impl Default for Untwist {
+    fn default() -> Self {
+        Self { enabled: true }
+    }
+}
+
+impl Pass for Untwist {
+    fn run<S: StateSpace>(&self, cx: &mut PassContext<'_, S>, path: &mut Path<S>) -> usize {
+        if self.enabled {
+            untwist(cx.problem, path)
+        } else {
+            0
+        }
+    }
 }
 
 enum Outcome {
