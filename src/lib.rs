@@ -22,7 +22,8 @@ pub use problem::{PlannerParams, Problem};
 
 /// The traits a user needs in scope.
 pub mod prelude {
+    pub use crate::modes::StopCondition;
     pub use crate::optimize::PathOptimizer;
-    pub use crate::space::StateSpace;
+    pub use crate::space::{Measure, StateSpace};
     pub use crate::validity::StateValidity;
 }
