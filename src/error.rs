@@ -255,3 +255,9 @@ impl Error {
         }
     }
 }
+
+/// An [`Error::InvalidProblem`] saying `message`: the readers' error for a description
+/// that parses but makes no sense.
+pub(crate) fn invalid(message: String) -> Error {
+    Error::InvalidProblem { message }
+}

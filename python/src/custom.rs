@@ -3,7 +3,8 @@
 use crate::callback::{Callback, PyValidity};
 use pathmodes::io::AnyProblem;
 use pathmodes::problem::{MotionCheck, PlannerParams};
-use pathmodes::space::{Plane, Se2, Se3, StateSpace};
+use pathmodes::space::StateSpace;
+use pathmodes::spec::{PlaneSpec, Se2Spec, Se3Spec};
 use pathmodes::{Error, Problem, Result};
 use std::sync::Arc;
 
@@ -38,21 +39,35 @@ pub(crate) fn custom_problem(spec: CustomSpec, callback: &Arc<Callback>) -> Resu
         ));
     }
     // Without a body there is no reach to default to: one distance unit per radian.
-    let weight = spec.rotation_weight.unwrap_or(1.0);
+    const REACH: f64 = 1.0;
+    let rotation_weight = spec.rotation_weight;
+    // The spaces are made by their specs, as those of problem files are.
     match kind {
         "plane" => {
             let b = bounds(kind, &spec.bounds, 2)?;
-            let space = Plane::new([b[0], b[1]])?;
+            let space = PlaneSpec {
+                bounds: [b[0], b[1]],
+            }
+            .build()?;
             build(spec, space, callback).map(AnyProblem::Plane)
         }
         "se2" => {
             let b = bounds(kind, &spec.bounds, 2)?;
-            let space = Se2::new([b[0], b[1]], 0.0, weight)?;
+            let space = Se2Spec {
+                bounds: [b[0], b[1]],
+                height: 0.0,
+                rotation_weight,
+            }
+            .build(REACH)?;
             build(spec, space, callback).map(AnyProblem::Se2)
         }
         "se3" => {
             let b = bounds(kind, &spec.bounds, 3)?;
-            let space = Se3::new([b[0], b[1], b[2]], weight)?;
+            let space = Se3Spec {
+                bounds: [b[0], b[1], b[2]],
+                rotation_weight,
+            }
+            .build(REACH)?;
             build(spec, space, callback).map(AnyProblem::Se3)
         }
         _ => Err(Error::UnknownSpace {

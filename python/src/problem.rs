@@ -194,11 +194,15 @@ impl Problem {
             params.max_cost_ratio = Some(r);
         }
         params.validate().map_err(to_py_err)?;
-        let mut set = run_detached(py, &self.inner, params, self.callback.as_deref())?;
-        set.scene = self.scene.clone();
-        set.joint_names = self.inner.joint_names();
-        // As `pathmodes run` does: labels where the scene allows exact ones.
-        pathmodes::homotopy::label_modes(&mut set);
+        // As `pathmodes run` does: the scene with the parameters used, labels where the
+        // scene allows exact ones, joint names.
+        let set = run_detached(
+            py,
+            &self.inner,
+            params,
+            self.scene.clone(),
+            self.callback.as_deref(),
+        )?;
         Ok(ModeSet { inner: set })
     }
 

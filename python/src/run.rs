@@ -3,7 +3,8 @@
 use crate::callback::Callback;
 use pathmodes::io::AnyProblem;
 use pathmodes::problem::PlannerParams;
-use pathmodes::{Estimator, ModeSet, with_problem};
+use pathmodes::spec::Scene;
+use pathmodes::{ModeSet, RunOptions};
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError};
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -16,7 +17,9 @@ const SIGNAL_PERIOD: Duration = Duration::from_millis(50);
 /// The planning thread's stack: that of a main thread, as in the command-line tool.
 const STACK_BYTES: usize = 8 << 20;
 
-/// Run `problem` with `params` and return the result.
+/// Run `problem` with `params` through the library's pipeline ([`AnyProblem::run`]: the
+/// result carries `scene` with the parameters used, class labels and joint names) and
+/// return the result.
 ///
 /// The estimator runs on a thread of its own while the calling thread, detached from the
 /// interpreter, waits for it; every [`SIGNAL_PERIOD`] the calling thread attaches and
@@ -28,6 +31,7 @@ pub(crate) fn run_detached(
     py: Python<'_>,
     problem: &AnyProblem,
     params: PlannerParams,
+    scene: Option<Scene>,
     callback: Option<&Callback>,
 ) -> PyResult<ModeSet> {
     let interrupt = Arc::new(AtomicBool::new(false));
@@ -39,7 +43,13 @@ pub(crate) fn run_detached(
             .stack_size(STACK_BYTES)
             .spawn_scoped(scope, || {
                 let _finished = done.guard();
-                let run = || estimate(problem, params, Arc::clone(&interrupt));
+                let options = RunOptions {
+                    params: Some(params),
+                    scene,
+                    interrupt: Some(Arc::clone(&interrupt)),
+                    progress: None,
+                };
+                let run = || problem.run(&options);
                 if callback.is_some() {
                     // Attached once for the whole run, the thread keeps its Python thread
                     // state, and each validity call only takes the GIL (~1 µs) instead of
@@ -67,21 +77,13 @@ pub(crate) fn run_detached(
         return Err(error);
     }
     match outcome {
-        Ok(Ok(set)) => Ok(set),
+        Ok(Ok(Ok(set))) => Ok(set),
+        Ok(Ok(Err(e))) => Err(crate::errors::to_py_err(e)),
         Ok(Err(_)) => Err(PyRuntimeError::new_err("the planning thread panicked")),
         Err(e) => Err(PyRuntimeError::new_err(format!(
             "cannot start the planning thread: {e}"
         ))),
     }
-}
-
-/// One run, as `pathmodes run` does it.
-fn estimate(problem: &AnyProblem, params: PlannerParams, interrupt: Arc<AtomicBool>) -> ModeSet {
-    with_problem!(problem, p => {
-        let mut p = p.clone();
-        p.params = params;
-        Estimator::new(&p).with_interrupt(interrupt).run().to_mode_set(&p)
-    })
 }
 
 /// A flag the planning thread sets when it ends (also by panicking), and a wait for it.

@@ -121,3 +121,17 @@ def test_runs_in_threads_give_the_sequential_results():
     for t in threads:
         t.join()
     assert concurrent == sequential
+
+
+def test_the_result_records_the_parameters_it_ran_with(tmp_path):
+    # scene.params is what ran (the overrides included), not the file's [planner] table,
+    # so that a result can be reproduced from its own record.
+    problem = pathmodes.load_problem(WORLDS / "plane-two-discs.toml")
+    result = problem.run(seed=7, time_limit=20.0, max_cost_ratio=1.5)
+    assert result.seed == 7
+    out = tmp_path / "result.json"
+    result.to_json(out)
+    params = json.loads(out.read_text())["scene"]["params"]
+    assert (params["seed"], params["time_limit"], params["max_cost_ratio"]) == (7, 20.0, 1.5)
+    assert params["max_failures"] == 1000
+    assert problem.planner["seed"] == 1

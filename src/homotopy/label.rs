@@ -8,8 +8,7 @@ use super::holes::surface_holes;
 use super::se2::se2_points;
 use super::sphere::SphereCuts;
 use super::surface_word::{CutSystem, deck_label};
-use crate::io::Scene;
-use crate::space::{Klein, Mobius, Torus};
+use crate::spec::{Scene, SpaceSpec, Surface};
 
 /// The label of the path `states` (state coordinates, as in a result's `states`) in
 /// `scene`, or `None` where the class cannot be computed exactly (SE(3), arms, unknown
@@ -53,7 +52,7 @@ enum How {
 impl Labeller {
     /// The labeller of `scene`.
     pub fn new(scene: &Scene) -> Self {
-        let kind = scene.space.as_ref().map_or("", |s| s.kind.as_str());
+        let kind = scene.space.as_ref().map_or("", |s| s.kind());
         let how = match kind {
             "plane" => plane_points(scene).map(How::Plane),
             "se2" => se2_points(scene).map(How::Se2),
@@ -61,7 +60,7 @@ impl Labeller {
                 .and_then(|p| SphereCuts::new(&p))
                 .map(How::Sphere),
             "torus" | "mobius" | "klein" => {
-                surface_points(scene, kind).and_then(|(cover, points, half_width)| {
+                surface_points(scene).and_then(|(cover, points, half_width)| {
                     if points.is_empty() {
                         Some(How::Deck(cover))
                     } else {
@@ -130,7 +129,10 @@ pub fn plane_points(scene: &Scene) -> Option<Vec<[f64; 2]>> {
 /// The sphere's holes: the direction of every ball whose centre direction is blocked
 /// (balls that do not reach the surface there are no holes).
 fn sphere_points(scene: &Scene) -> Option<Vec<[f64; 3]>> {
-    let radius = scene.space.as_ref()?.radius.unwrap_or(1.0);
+    let SpaceSpec::Sphere(sphere) = scene.space.as_ref()? else {
+        return None;
+    };
+    let radius = sphere.radius;
     let mut points = Vec::new();
     for ball in &scene.balls {
         let c = ball.center;
@@ -148,9 +150,9 @@ fn sphere_points(scene: &Scene) -> Option<Vec<[f64; 3]>> {
 
 /// The cover of a torus, Möbius strip or Klein bottle, and one point inside each hole
 /// ([`surface_holes`]); `None` when a hole is not a disc.
-fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f64)> {
+fn surface_points(scene: &Scene) -> Option<(Cover, Vec<[f64; 2]>, f64)> {
     use crate::space::StateSpace;
-    let spec = scene.space.as_ref()?;
+    let surface = scene.space.as_ref()?.surface().ok()??;
     let reach = scene.robot.radius;
     let balls = &scene.balls;
     let clearance = |p: [f64; 3]| {
@@ -162,32 +164,27 @@ fn surface_points(scene: &Scene, kind: &str) -> Option<(Cover, Vec<[f64; 2]>, f6
             })
             .fold(f64::INFINITY, f64::min)
     };
-    match kind {
-        "torus" => {
-            let t = Torus::new(
-                spec.major_radius.unwrap_or(1.0),
-                spec.minor_radius.unwrap_or(0.6),
-            )
-            .ok()?;
+    match surface {
+        Surface::Torus(t) => {
             let projections: Vec<[f64; 2]> = balls.iter().map(|b| t.project(b.center)).collect();
             let points =
                 surface_holes(Cover::Torus, 0.0, |p| t.embed(&p), clearance, &projections)?;
             Some((Cover::Torus, points, 0.0))
         }
-        "mobius" => {
-            let m = Mobius::new(spec.radius.unwrap_or(1.0), spec.half_width.unwrap_or(0.5)).ok()?;
+        Surface::Mobius(m) => {
             let w = m.half_width();
             let projections: Vec<[f64; 2]> = balls.iter().map(|b| m.project(b.center)).collect();
             let points = surface_holes(Cover::Mobius, w, |p| m.embed(&p), clearance, &projections)?;
             Some((Cover::Mobius, points, w))
         }
-        _ => {
-            let k = Klein::new();
+        Surface::Klein(k) => {
             let projections: Vec<[f64; 2]> = balls.iter().map(|b| k.project(b.center)).collect();
             let points =
                 surface_holes(Cover::Klein, 0.0, |p| k.embed(&p), clearance, &projections)?;
             Some((Cover::Klein, points, 0.0))
         }
+        // The sphere is labelled by its own cuts (`sphere_points`).
+        Surface::Sphere(_) => None,
     }
 }
 

@@ -15,7 +15,9 @@ mod taut;
 mod verify;
 mod word;
 
-pub use classes::{Classes, label_modes};
+pub use classes::label_modes;
+// The summary is a field of the result, defined beside it (below this module).
+pub use crate::modes::Classes;
 pub use cover::{Cover, Deck};
 pub use h_signature::{h_signature, plane_word, polygon_interior_point};
 pub use holes::{GRID, surface_holes};

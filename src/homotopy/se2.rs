@@ -9,7 +9,7 @@
 //! also has classes of heading, and its obstacles are not cylinders over their shadows).
 
 use crate::collision::shape::place;
-use crate::io::Scene;
+use crate::spec::Scene;
 use parry3d::math::Vector;
 use std::path::Path;
 
@@ -17,7 +17,7 @@ use std::path::Path;
 /// height, in the order of `scene.shapes` (obstacles that do not, or that are meshes,
 /// are left out); `None` when the body does not contain its origin.
 pub fn se2_points(scene: &Scene) -> Option<Vec<[f64; 2]>> {
-    let height = scene.space.as_ref()?.height.unwrap_or(0.0);
+    let height = scene.space.as_ref()?.height().unwrap_or(0.0);
     let origin = Vector::new(0.0, 0.0, 0.0);
     let body_holds_origin = scene.robot.shapes.iter().any(|spec| {
         place(spec, "body part", Path::new("."))

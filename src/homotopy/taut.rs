@@ -11,7 +11,7 @@
 
 use super::{Word, plane_class};
 use crate::error::{Error, Result};
-use crate::io::Scene;
+use crate::spec::Scene;
 use crate::validity::Polygon;
 
 /// A taut path of the ground truth.
@@ -111,7 +111,7 @@ impl World {
                 "the taut-path ground truth needs a plane with polygon obstacles and a point robot; this problem has {what}"
             ),
         };
-        let kind = scene.space.as_ref().map_or("no space", |s| s.kind.as_str());
+        let kind = scene.space.as_ref().map_or("no space", |s| s.kind());
         if kind != "plane" {
             return Err(unsupported(&format!("a {kind} space")));
         }
@@ -131,7 +131,7 @@ impl World {
         let bounds = scene
             .space
             .as_ref()
-            .and_then(|s| s.bounds.clone())
+            .and_then(|s| s.bounds())
             .filter(|b| b.len() == 2)
             .map(|b| [b[0], b[1]]);
         let polygons = scene

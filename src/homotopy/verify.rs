@@ -2,10 +2,10 @@
 
 use super::{Labeller, plane_class, taut_paths};
 use crate::ModeSet;
+use crate::distance::{Equivalence, densify, hausdorff};
 use crate::error::Result;
-use crate::io::Scene;
-use crate::modes::{Equivalence, densify, hausdorff};
 use crate::space::Plane;
+use crate::spec::Scene;
 use serde::Serialize;
 
 /// How much longer than its class's taut path a mode may be and still count as that
@@ -189,7 +189,7 @@ fn plane_of(scene: &Scene) -> Plane {
     let bounds = scene
         .space
         .as_ref()
-        .and_then(|s| s.bounds.clone())
+        .and_then(|s| s.bounds())
         .filter(|b| b.len() == 2)
         .map(|b| [b[0], b[1]]);
     bounds

@@ -1,31 +1,26 @@
-//! Reading problem files and writing results.
+//! Reading problem descriptions (problem files, robots, MoveIt files: `io/input`) and
+//! writing and reading results (JSON, MCAP, path databases: `io/output`). The two ends
+//! share only what lies below both: the descriptions in [`crate::spec`] and the result
+//! types in [`crate::modes`].
 
-mod arm_model;
-mod arm_problem;
-mod arm_query;
 mod atomic;
-mod json;
-pub mod mcap;
-mod moveit_request;
-mod moveit_scene;
-mod path_database;
-mod problem_file;
-mod scene;
+mod input;
+mod output;
 
-pub use arm_model::MODEL_NAMES;
-pub use arm_problem::{ArmRobot, RobotFiles};
-pub use arm_query::{ArmQuery, JOINT_TOLERANCE, query_from_request};
 pub(crate) use atomic::read_text;
 pub use atomic::{AtomicFile, write_atomic};
-pub use json::{load_json, parse_json};
-pub use moveit_request::{MotionPlanRequest, load_moveit_request, parse_moveit_request};
-pub use moveit_scene::{MoveItScene, load_moveit_scene, parse_moveit_scene};
-pub use path_database::{RecordedPath, read_path_database};
-pub use problem_file::{
-    AnyProblem, Expect, LoadedProblem, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, SpaceSpec,
-    WorldSpec, load_problem, parse_problem,
+pub use input::{
+    AnyProblem, ArmQuery, ArmRobot, JOINT_TOLERANCE, LoadedProblem, MODEL_NAMES, MotionPlanRequest,
+    MoveItScene, RobotFiles, load_moveit_request, load_moveit_scene, load_problem,
+    parse_moveit_request, parse_moveit_scene, parse_problem, query_from_request,
 };
-pub use scene::Scene;
+pub use output::{load_json, mcap, parse_json, read_path_database};
+
+// The types both ends use, at the paths they had when they lived here.
+pub use crate::modes::RecordedPath;
+pub use crate::spec::{
+    Expect, ObstacleSpec, ProblemFile, QuerySpec, RobotSpec, Scene, SpaceSpec, WorldSpec,
+};
 
 /// Run `$body` with `$p` bound to the typed [`Problem`](crate::problem::Problem) inside
 /// an [`AnyProblem`], whatever its space.

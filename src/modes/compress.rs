@@ -23,9 +23,9 @@
 //! Everything a path's fate depends on (its index, the modes converged before its batch,
 //! the input order of merges) is independent of the thread count, so the result is too.
 
+use super::RecordedPath;
 use super::database::{comparison_step, equivalent, iteration_seed};
 use super::{Mode, ModeRecord, check_recorded_path, densify, frechet_upper_bound};
-use crate::io::RecordedPath;
 use crate::optimize::PathOptimizer;
 use crate::problem::{ModeDistance, Problem};
 use crate::space::StateSpace;

@@ -1,26 +1,31 @@
 //! The mode database, path equivalence, and the estimator loop.
 
+mod classes;
 mod compress;
 mod database;
 mod deformation;
 mod estimator;
-mod hausdorff;
 mod mode;
 mod mode_set;
 mod path_check;
 mod progress;
+mod recorded_path;
 mod synthetic;
 mod termination;
 
+pub use crate::distance::{
+    Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff,
+};
+pub(crate) use crate::distance::{point_hausdorff, positions};
+pub use classes::Classes;
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
 pub use database::{ModeDatabase, Optimized, same_mode};
 pub use deformation::deforms_into;
 pub use estimator::Estimator;
-pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
-pub(crate) use hausdorff::{point_hausdorff, positions};
 pub use mode::Mode;
 pub use mode_set::{Estimate, ModeRecord, ModeSet};
 pub use path_check::check_recorded_path;
 pub use progress::Progress;
+pub use recorded_path::RecordedPath;
 pub use synthetic::{PerturbOptions, perturbed_paths};
 pub use termination::Termination;

@@ -53,14 +53,14 @@ pub struct ModeSet {
     /// What the problem looks like (obstacles, start, goal, parameters), for `render` and
     /// `export`; set by whoever knows the problem file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub scene: Option<crate::io::Scene>,
+    pub scene: Option<crate::spec::Scene>,
     /// For arms: the names of the joints a state's coordinates are positions of, in order.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_names: Option<Vec<String>>,
     /// How many distinct class labels the modes carry and which modes share one; set by
     /// [`label_modes`](crate::homotopy::label_modes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub classes: Option<crate::homotopy::Classes>,
+    pub classes: Option<super::Classes>,
 }
 
 /// The full result of a run, with the modes' paths in the space's own state type.

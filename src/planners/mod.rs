@@ -2,7 +2,7 @@
 //! database, and to compare time to a first path with other planners).
 
 mod rrt_connect;
-mod seed_planner;
 
 pub use rrt_connect::RrtConnect;
-pub use seed_planner::SeedPlanner;
+// The parameter naming a planner is part of the problem (below the planners).
+pub use crate::problem::SeedPlanner;

@@ -1,8 +1,8 @@
 //! The estimator's parameters, with the paper's values as defaults.
 
+use super::SeedPlanner;
+use crate::distance::Equivalence;
 use crate::error::{Error, Result};
-use crate::modes::Equivalence;
-use crate::planners::SeedPlanner;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of multi-mode estimation. Defaults are those of the paper (its appendix

@@ -33,7 +33,7 @@ pub fn render(set: &ModeSet) -> Result<Picture> {
     let kind = scene
         .space
         .as_ref()
-        .map(|s| s.kind.as_str())
+        .map(|s| s.kind())
         .unwrap_or(set.space.as_str());
     if let Some(spec) = &scene.space
         && let Some(surface) = surface::Surface::from_spec(spec)?

@@ -9,8 +9,8 @@ use super::picture::Picture;
 use super::projection::{View, Viewport};
 use super::surface::add_modes_and_markers;
 use super::tessellate::{self, Look};
-use crate::io::Scene;
 use crate::modes::ModeSet;
+use crate::spec::Scene;
 
 /// The picture of a result of a rigid body in space or an arm.
 pub(crate) fn picture(set: &ModeSet, scene: &Scene) -> Picture {
@@ -29,7 +29,7 @@ pub(crate) fn picture(set: &ModeSet, scene: &Scene) -> Picture {
             scene3.faces.extend(faces);
         }
     }
-    if let Some(b) = scene.space.as_ref().and_then(|s| s.bounds.as_ref())
+    if let Some(b) = scene.space.as_ref().and_then(|s| s.bounds())
         && b.len() == 3
     {
         scene3.curves.extend(wire_box([b[0], b[1], b[2]]));

@@ -9,10 +9,10 @@ use super::picture::Picture;
 use super::projection::{View, Viewport, dot, sub};
 use super::tessellate::{self, Look};
 use crate::error::{Error, Result};
-use crate::io::{Scene, SpaceSpec};
 use crate::modes::ModeSet;
 use crate::space::surface::Parametrization;
 use crate::space::{Klein, Mobius, Sphere, Torus};
+use crate::spec::{Scene, SpaceSpec, Surface as SpecSurface};
 
 /// Pieces per side of a face that a hole's rim passes through.
 const RIM_SPLIT: usize = 4;
@@ -40,28 +40,17 @@ pub(crate) enum Surface {
 }
 
 impl Surface {
-    /// The surface a `[space]` table describes, with the problem files' defaults
-    /// (`io::problem_file`: sphere radius 1; torus 1 and 0.6; Möbius strip 1 and 0.5);
-    /// `None` for spaces that are not surfaces.
+    /// The surface a space spec describes ([`SpaceSpec::surface`]); `None` for spaces
+    /// that are not surfaces.
     pub(crate) fn from_spec(spec: &SpaceSpec) -> Result<Option<Self>> {
         let bad = |e: Error| Error::Render {
-            message: format!("the result's {} space: {e}", spec.kind),
+            message: format!("the result's {} space: {e}", spec.kind()),
         };
-        Ok(Some(match spec.kind.as_str() {
-            "sphere" => Surface::Sphere(Sphere::new(spec.radius.unwrap_or(1.0)).map_err(bad)?),
-            "torus" => Surface::Torus(
-                Torus::new(
-                    spec.major_radius.unwrap_or(1.0),
-                    spec.minor_radius.unwrap_or(0.6),
-                )
-                .map_err(bad)?,
-            ),
-            "mobius" => Surface::Mobius(
-                Mobius::new(spec.radius.unwrap_or(1.0), spec.half_width.unwrap_or(0.5))
-                    .map_err(bad)?,
-            ),
-            "klein" => Surface::Klein(Klein::new()),
-            _ => return Ok(None),
+        Ok(spec.surface().map_err(bad)?.map(|s| match s {
+            SpecSurface::Sphere(s) => Surface::Sphere(s),
+            SpecSurface::Torus(s) => Surface::Torus(s),
+            SpecSurface::Mobius(s) => Surface::Mobius(s),
+            SpecSurface::Klein(s) => Surface::Klein(s),
         }))
     }
 
@@ -244,16 +233,9 @@ mod tests {
                 assert!(gap < 1e-9, "{world}: {q:?} vs {start:?}");
             });
         }
-        let plane = SpaceSpec {
-            kind: "plane".into(),
-            bounds: None,
-            height: None,
-            rotation_weight: None,
-            radius: None,
-            major_radius: None,
-            minor_radius: None,
-            half_width: None,
-        };
+        let plane = SpaceSpec::Plane(crate::spec::PlaneSpec {
+            bounds: [[0.0, 1.0], [0.0, 1.0]],
+        });
         assert!(Surface::from_spec(&plane).unwrap().is_none());
     }
 }

@@ -8,8 +8,8 @@ use super::palette::{GOAL, INK, OBSTACLE, START, mode_colour, shade};
 use super::picture::{Item, Paint, Picture};
 use super::projection::Viewport;
 use crate::collision::{RigidPose, rotation};
-use crate::io::Scene;
 use crate::modes::ModeSet;
+use crate::spec::Scene;
 
 /// Body footprints drawn along each SE(2) mode (start and end included).
 const FOOTPRINTS: usize = 5;
@@ -99,7 +99,7 @@ pub(crate) fn picture(set: &ModeSet, scene: &Scene) -> Picture {
 /// The room: the space's bounds, or (when a result has none) the box around the
 /// obstacles and paths.
 fn room(set: &ModeSet, scene: &Scene) -> [[f64; 2]; 2] {
-    if let Some(b) = scene.space.as_ref().and_then(|s| s.bounds.as_ref())
+    if let Some(b) = scene.space.as_ref().and_then(|s| s.bounds())
         && b.len() >= 2
     {
         return [b[0], b[1]];
@@ -135,7 +135,7 @@ fn body_footprints(scene: &Scene, state: &[f64]) -> Vec<Vec<[f64; 2]>> {
         [x, y, t, ..] => [*x, *y, *t],
         _ => return Vec::new(),
     };
-    let height = scene.space.as_ref().and_then(|s| s.height).unwrap_or(0.0);
+    let height = scene.space.as_ref().and_then(|s| s.height()).unwrap_or(0.0);
     let body = RigidPose {
         translation: [x, y, height],
         rotation: rotation::from_axis_angle([0.0, 0.0, 1.0], theta),

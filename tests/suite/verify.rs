@@ -15,7 +15,7 @@ fn polygon_worlds() -> Vec<std::path::PathBuf> {
         .into_iter()
         .filter(|f| {
             let s = load_problem(f).expect("world loads").scene;
-            s.space.as_ref().is_some_and(|sp| sp.kind == "plane")
+            s.space.as_ref().is_some_and(|sp| sp.kind() == "plane")
                 && !s.polygons.is_empty()
                 && s.circles.is_empty()
                 && s.robot.radius == 0.0

@@ -106,23 +106,23 @@ pub fn within_deviation<S: crate::space::StateSpace>(
         return true;
     }
     let step = max_deviation / 2.0;
-    let a = crate::modes::densify(space, old, step);
-    let b = crate::modes::densify(space, new, step);
+    let a = crate::distance::densify(space, old, step);
+    let b = crate::distance::densify(space, new, step);
     if let (Some(pa), Some(pb)) = (
-        crate::modes::positions(space, &a),
-        crate::modes::positions(space, &b),
+        crate::distance::positions(space, &a),
+        crate::distance::positions(space, &b),
     ) {
-        let kind = crate::modes::Equivalence::Symmetric;
-        return crate::modes::point_hausdorff(&pa, &pb, kind, max_deviation) <= max_deviation;
+        let kind = crate::distance::Equivalence::Symmetric;
+        return crate::distance::point_hausdorff(&pa, &pb, kind, max_deviation) <= max_deviation;
     }
     // A monotone walk bounds the distance from above in linear time; most accepted edits
     // are gentle deformations that it settles, leaving the quadratic exact test to the
     // doubtful ones.
-    if crate::modes::frechet_upper_bound(space, &a, &b) <= max_deviation {
+    if crate::distance::frechet_upper_bound(space, &a, &b) <= max_deviation {
         return true;
     }
-    let kind = crate::modes::Equivalence::Symmetric;
-    crate::modes::hausdorff(space, &a, &b, kind, max_deviation) <= max_deviation
+    let kind = crate::distance::Equivalence::Symmetric;
+    crate::distance::hausdorff(space, &a, &b, kind, max_deviation) <= max_deviation
 }
 
 /// `cum[k]`: the length of `path` up to vertex `k` (`cum[0] = 0`).

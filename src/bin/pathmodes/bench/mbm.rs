@@ -174,7 +174,12 @@ fn run_one(
     params.validate()?;
     // Ctrl-C stops the problem at hand (its result is recorded as interrupted).
     let stop = crate::interrupt::install();
-    let set = estimate(&loaded.problem, &stop, &crate::progress::Bars::new(true));
+    let set = estimate(
+        &loaded.problem,
+        None,
+        &stop,
+        &crate::progress::Bars::new(true),
+    )?;
     result.first_path_s = set.first_path_s;
     result.solved = set
         .first_path_s

@@ -270,12 +270,10 @@ fn run_once(
     }
     params.validate()?;
     bars.start(format!("{} seed {}", paper.surface, run + 1));
-    let mut set = estimate(&loaded.problem, stop, bars);
+    let set = estimate(&loaded.problem, Some(loaded.scene.clone()), stop, bars)?;
     if set.termination == Termination::Interrupted {
         return Ok(None);
     }
-    set.scene = Some(loaded.scene.clone());
-    pathmodes::homotopy::label_modes(&mut set);
     let classes = set.classes.clone().unwrap_or_default();
     bars.println(format!(
         "{:>7} seed {:>3}: {} modes ({} classes), {:.3} s, {} vertices, {}",

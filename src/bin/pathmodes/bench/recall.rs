@@ -255,9 +255,7 @@ fn run_once(
     params.validate()?;
     let epsilon = params.epsilon;
     bars.start(format!("{} seed {seed}", world.name));
-    let mut set = estimate(&loaded.problem, stop, bars);
-    set.scene = Some(loaded.scene.clone());
-    pathmodes::homotopy::label_modes(&mut set);
+    let set = estimate(&loaded.problem, Some(loaded.scene.clone()), stop, bars)?;
     let report = match verify(&set, &loaded.scene, epsilon) {
         Ok(report) => report,
         Err(e) => {

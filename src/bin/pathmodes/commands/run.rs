@@ -8,7 +8,8 @@ use anyhow::Context;
 use pathmodes::io::mcap::{McapProfile, write_mcap_profile};
 use pathmodes::io::{AnyProblem, load_problem, parse_problem, write_atomic};
 use pathmodes::io::{ArmRobot, LoadedProblem, RobotFiles};
-use pathmodes::{Estimator, ModeSet, Termination, with_problem};
+use pathmodes::spec::Scene;
+use pathmodes::{ModeSet, RunOptions, Termination};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
@@ -47,10 +48,13 @@ fn run_loaded(
     params.validate()?;
     let bars = Bars::new(quiet);
     bars.start(loaded.problem.name());
-    let mut set = estimate(&loaded.problem, &interrupt, &bars);
+    let set = estimate(
+        &loaded.problem,
+        Some(loaded.scene.clone()),
+        &interrupt,
+        &bars,
+    )?;
     bars.finish();
-    set.scene = Some(loaded.scene.clone());
-    pathmodes::homotopy::label_modes(&mut set);
     print_mode_table(&set);
     if let Some(out) = &args.json {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;
@@ -63,16 +67,22 @@ fn run_loaded(
     Ok((set, loaded.problem.params().max_failures))
 }
 
-/// Run the estimator on any problem, stopping when `interrupt` is raised, with progress
-/// on `bars`.
-pub fn estimate(problem: &AnyProblem, interrupt: &Arc<AtomicBool>, bars: &Bars) -> ModeSet {
-    let mut set = with_problem!(problem, p => Estimator::new(p)
-        .with_interrupt(interrupt.clone())
-        .with_progress(bars.estimator())
-        .run()
-        .to_mode_set(p));
-    set.joint_names = problem.joint_names();
-    set
+/// Run any problem with its own parameters through the library's pipeline
+/// ([`AnyProblem::run`]: scene, labels, joint names), stopping when `interrupt` is raised,
+/// with progress on `bars`.
+pub fn estimate(
+    problem: &AnyProblem,
+    scene: Option<Scene>,
+    interrupt: &Arc<AtomicBool>,
+    bars: &Bars,
+) -> pathmodes::Result<ModeSet> {
+    let progress = bars.estimator();
+    problem.run(&RunOptions {
+        params: None,
+        scene,
+        interrupt: Some(Arc::clone(interrupt)),
+        progress: Some(&progress),
+    })
 }
 
 /// The error a finished run ends with: none when it found modes or stopped at a limit,

@@ -67,7 +67,7 @@ fn lookup(list: &[(String, f64)], joint: &str) -> Option<f64> {
 
 /// Read the motion-plan-request YAML file at `path`.
 pub fn load_moveit_request(path: &Path) -> Result<MotionPlanRequest> {
-    let text = super::read_text(path)?;
+    let text = crate::io::read_text(path)?;
     parse_moveit_request(&text, path)
 }
 

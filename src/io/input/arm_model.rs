@@ -2,9 +2,8 @@
 //! checker built from it (the one place the problem inputs meet the robot model).
 
 use super::RobotFiles;
-use super::problem_file::invalid;
 use crate::collision::World;
-use crate::error::Result;
+use crate::error::{Result, invalid};
 use crate::robot::{ArmGroup, CollisionModel, Robot, RobotCollider, Srdf};
 use crate::space::{Arm, ByEmbedding};
 use crate::validity::ArmValidity;
@@ -104,9 +103,4 @@ impl ArmModel {
             validity
         })
     }
-}
-
-/// The names of the joints an arm state's coordinates are positions of.
-pub(super) fn joint_names(arm: &ByEmbedding<Arm>) -> Vec<String> {
-    arm.joint_names()
 }

@@ -7,7 +7,7 @@ use std::path::Path;
 /// Read the JSON file at `path` as a `T` (e.g. a [`ModeSet`](crate::ModeSet) written by
 /// `pathmodes run --json`).
 pub fn load_json<T: DeserializeOwned>(path: &Path) -> Result<T> {
-    let text = super::read_text(path)?;
+    let text = crate::io::read_text(path)?;
     parse_json(&text, path)
 }
 

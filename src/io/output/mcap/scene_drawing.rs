@@ -3,19 +3,15 @@
 //! coloured line strip of its 3-D points.
 
 use super::foxglove::{
-    Color, KeyValue, LINE_LIST, LINE_LOOP, LINE_STRIP, Line, Pose, SceneEntity, SceneUpdate, Solid,
-    Text, Vector3,
+    Color, LINE_LIST, LINE_LOOP, LINE_STRIP, Line, Pose, SceneEntity, SceneUpdate, Solid, Text,
+    Vector3,
 };
-use crate::io::Scene;
+use super::scene_style::{BOUNDS, entity, meta};
 use crate::modes::ModeSet;
-use crate::space::surface::Parametrization;
-use crate::space::{Klein, Mobius, Sphere, Torus};
+use crate::spec::Scene;
 
-pub(super) const OBSTACLE: Color = Color::rgba(0.55, 0.55, 0.6, 0.8);
-pub(super) const HOLE: Color = Color::rgba(0.8, 0.3, 0.3, 0.6);
 const START: Color = Color::rgba(0.1, 0.8, 0.2, 1.0);
 const GOAL: Color = Color::rgba(0.9, 0.2, 0.1, 1.0);
-pub(super) const BOUNDS: Color = Color::rgba(0.2, 0.2, 0.2, 1.0);
 const SURFACE: Color = Color::rgba(0.5, 0.5, 0.5, 0.5);
 /// Mode colours, cheapest first (cycled).
 const PALETTE: [Color; 8] = [
@@ -32,21 +28,6 @@ const PALETTE: [Color; 8] = [
 /// The colour of mode `k` in the scene.
 pub fn mode_color(k: usize) -> Color {
     PALETTE[k % PALETTE.len()]
-}
-
-pub(super) fn entity(id: impl Into<String>) -> SceneEntity {
-    SceneEntity {
-        frame_id: "world".into(),
-        id: id.into(),
-        ..Default::default()
-    }
-}
-
-pub(super) fn meta(key: &str, value: impl ToString) -> KeyValue {
-    KeyValue {
-        key: key.into(),
-        value: value.to_string(),
-    }
 }
 
 /// A size that keeps markers visible whatever the scale of the problem.
@@ -123,14 +104,10 @@ pub fn scene_update(set: &ModeSet) -> SceneUpdate {
 
 /// The outline of a plane's or a rigid body's bounds.
 fn bounds(scene: &Scene) -> Option<SceneEntity> {
-    let b = scene.space.as_ref()?.bounds.as_ref()?;
+    let space = scene.space.as_ref()?;
+    let b = space.bounds()?;
     let (x, y) = (b.first()?, b.get(1)?);
-    let z = scene
-        .space
-        .as_ref()
-        .and_then(|s| s.height)
-        .or(b.get(2).map(|z| z[0]))
-        .unwrap_or(0.0);
+    let z = space.height().or(b.get(2).map(|z| z[0])).unwrap_or(0.0);
     let mut e = entity("bounds");
     e.lines.push(Line {
         kind: LINE_LOOP,
@@ -151,21 +128,8 @@ fn bounds(scene: &Scene) -> Option<SceneEntity> {
 /// A surface as a wireframe: 24 lines of constant u and 12 of constant v.
 fn surface(scene: &Scene) -> Option<SceneEntity> {
     let spec = scene.space.as_ref()?;
-    let parametrization: Box<dyn Parametrization> = match spec.kind.as_str() {
-        "sphere" => Box::new(Sphere::new(spec.radius.unwrap_or(1.0)).ok()?),
-        "torus" => Box::new(
-            Torus::new(
-                spec.major_radius.unwrap_or(1.0),
-                spec.minor_radius.unwrap_or(0.6),
-            )
-            .ok()?,
-        ),
-        "mobius" => {
-            Box::new(Mobius::new(spec.radius.unwrap_or(1.0), spec.half_width.unwrap_or(0.5)).ok()?)
-        }
-        "klein" => Box::new(Klein::new()),
-        _ => return None,
-    };
+    let surface = spec.surface().ok()??;
+    let parametrization = surface.parametrization();
     let [[u0, u1], [v0, v1]] = parametrization.domain();
     let at = |i: usize, n: usize, lo: f64, hi: f64| lo + (hi - lo) * i as f64 / n as f64;
     let mut points: Vec<Vector3> = Vec::new();
@@ -187,7 +151,7 @@ fn surface(scene: &Scene) -> Option<SceneEntity> {
         }
     }
     let mut e = entity("surface");
-    e.metadata.push(meta("kind", &spec.kind));
+    e.metadata.push(meta("kind", spec.kind()));
     e.lines.push(Line {
         kind: LINE_LIST,
         pose: Pose::default(),

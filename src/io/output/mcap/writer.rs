@@ -4,7 +4,7 @@ use super::foxglove::{SCHEMA_SCENE_UPDATE, scene_update_schema};
 use super::scene_drawing::scene_update;
 use super::schemas::{
     JointStateMessage, METADATA_NAME, ModeMessage, ProblemMessage, SCHEMA_JOINT_STATE, SCHEMA_MODE,
-    SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, joint_state_schema,
+    SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, VERSION, joint_state_schema,
     joint_states_topic, mode_schema, problem_schema,
 };
 use crate::error::{Error, Result};
@@ -15,9 +15,6 @@ use mcap::{WriteOptions, Writer};
 use std::collections::BTreeMap;
 use std::io::Cursor;
 use std::path::Path;
-
-/// The version of `pathmodes` written into every file.
-pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// Joint-state timestamps: one second per unit of distance travelled (radian or metre).
 const NANOS_PER_UNIT: f64 = 1e9;

@@ -3,7 +3,7 @@
 //! A result file carries it (`"scene"` in the JSON) so that `render` and `export` can draw
 //! the obstacles, the start and the goal without the problem file.
 
-use super::problem_file::{ObstacleSpec, ProblemFile, RobotSpec, SpaceSpec};
+use super::{ObstacleSpec, ProblemFile, RobotSpec, SpaceSpec};
 use crate::collision::PlacedShape;
 use crate::problem::PlannerParams;
 use crate::validity::{Ball, Circle};
@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 /// planner's parameters.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Scene {
-    /// The `[space]` table as written (kind and shape parameters).
+    /// The space (kind and shape parameters, defaults filled in; written as the
+    /// `[space]` table).
     pub space: Option<SpaceSpec>,
     /// The `[robot]` table as written.
     #[serde(default)]
@@ -44,17 +45,21 @@ pub struct Scene {
     /// The goal's 3-D point.
     #[serde(default)]
     pub goal_point: [f64; 3],
-    /// The planner's parameters.
+    /// The planner's parameters: those the run used (a result's scene is made by the
+    /// run, with its overrides: seed, time limit, cost ratio), so that a result can be
+    /// reproduced from its own record.
     #[serde(default)]
     pub params: PlannerParams,
 }
 
 impl Scene {
     /// The scene of a problem file whose problem has been built (so its obstacle tables
-    /// are known to parse); `shapes` are its rigid obstacles, scene imports included.
-    pub(crate) fn of_file(file: &ProblemFile, shapes: Vec<PlacedShape>) -> Self {
+    /// are known to parse) in `space`; `shapes` are its rigid obstacles, scene imports
+    /// included.
+    pub(crate) fn of_file(file: &ProblemFile, space: SpaceSpec, shapes: Vec<PlacedShape>) -> Self {
+        let rigid = matches!(space, SpaceSpec::Se2(_) | SpaceSpec::Se3(_));
         let mut scene = Scene {
-            space: Some(file.space.clone()),
+            space: Some(space),
             robot: file.robot.clone(),
             start: file.query.start.clone(),
             goal: file.query.goal.clone(),
@@ -62,7 +67,7 @@ impl Scene {
             shapes,
             ..Default::default()
         };
-        if !matches!(file.space.kind.as_str(), "se2" | "se3") {
+        if !rigid {
             for table in &file.obstacles {
                 let Ok(o) = toml::Value::Table(table.clone()).try_into::<ObstacleSpec>() else {
                     continue;

@@ -1,8 +1,7 @@
 //! [`ArmQuery`]: start and goal of a planning group, and where every other joint is held.
 
 use super::MotionPlanRequest;
-use super::problem_file::invalid;
-use crate::error::Result;
+use crate::error::{Result, invalid};
 use crate::robot::{ArmGroup, Robot};
 use std::collections::BTreeMap;
 

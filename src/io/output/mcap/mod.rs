@@ -5,10 +5,12 @@ mod cdr;
 mod foxglove;
 mod reader;
 pub mod ros2;
+mod ros2_header;
 mod ros2_markers;
 mod ros2_schemas;
 mod scene_drawing;
 mod scene_obstacles;
+mod scene_style;
 mod schemas;
 mod writer;
 
@@ -19,7 +21,7 @@ pub use ros2_schemas::{DISPLAY_TRAJECTORY, JOINT_TRAJECTORY, MARKER_ARRAY, PATH,
 pub use scene_drawing::{mode_color, scene_update};
 pub use schemas::{
     JointStateMessage, METADATA_NAME, ModeMessage, ProblemMessage, SCHEMA_JOINT_STATE, SCHEMA_MODE,
-    SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, joint_state_schema,
+    SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, VERSION, joint_state_schema,
     joint_states_topic, mode_schema, problem_schema,
 };
-pub use writer::{McapProfile, VERSION, to_mcap_bytes, write_mcap, write_mcap_profile};
+pub use writer::{McapProfile, to_mcap_bytes, write_mcap, write_mcap_profile};

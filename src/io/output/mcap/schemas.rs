@@ -3,9 +3,9 @@
 //! Every channel uses the `json` message encoding with a `jsonschema` schema, so any MCAP
 //! reader can decode the messages without knowing `pathmodes`.
 
-use crate::io::Scene;
 use crate::modes::{ModeRecord, Termination};
 use crate::roadmap::RoadmapStats;
+use crate::spec::Scene;
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 
@@ -23,6 +23,8 @@ pub const SCHEMA_MODE: &str = "pathmodes.Mode";
 pub const SCHEMA_JOINT_STATE: &str = "pathmodes.JointState";
 /// Name of the MCAP metadata record (seed, version, problem, space).
 pub const METADATA_NAME: &str = "pathmodes";
+/// The version of `pathmodes` written into every file.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// The joint-state channel of mode `k` (0-based, cheapest first), written for arms.
 ///
@@ -68,7 +70,7 @@ pub struct ProblemMessage {
     pub first_path_s: Option<f64>,
     /// Distinct homotopy classes among the modes and the modes sharing one, where known.
     #[serde(default)]
-    pub classes: Option<crate::homotopy::Classes>,
+    pub classes: Option<crate::modes::Classes>,
 }
 
 /// One `/pathmodes/modes` message.

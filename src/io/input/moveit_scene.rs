@@ -47,7 +47,7 @@ pub struct MoveItScene {
 
 /// Read the planning-scene YAML file at `path`.
 pub fn load_moveit_scene(path: &Path) -> Result<MoveItScene> {
-    let text = super::read_text(path)?;
+    let text = crate::io::read_text(path)?;
     parse_moveit_scene(&text, path)
 }
 

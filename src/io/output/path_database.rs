@@ -3,20 +3,10 @@
 
 use super::mcap::{MCAP_MAGIC, parse_mcap};
 use crate::error::{Error, Result};
+use crate::modes::RecordedPath;
 use rayon::prelude::*;
 use serde::Deserialize;
 use std::path::Path;
-
-/// One entry of a path database, in input order.
-#[derive(Clone, Debug, PartialEq)]
-pub struct RecordedPath {
-    /// Where it came from: `"line 12"` of a JSON-lines file, `"mode 3"` of an MCAP file.
-    pub source: String,
-    /// The 1-based line of a JSON-lines file (`None` for MCAP input).
-    pub line: Option<usize>,
-    /// Its state coordinates, or why the entry is not a path record.
-    pub states: std::result::Result<Vec<Vec<f64>>, String>,
-}
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

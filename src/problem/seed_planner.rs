@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SeedPlanner {
-    /// Bidirectional RRT ([`RrtConnect`](super::RrtConnect)).
+    /// Bidirectional RRT ([`RrtConnect`](crate::planners::RrtConnect)).
     #[default]
     RrtConnect,
     /// No seed: the first path comes from the roadmap.

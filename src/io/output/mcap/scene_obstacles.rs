@@ -2,10 +2,10 @@
 //! and rigid shapes.
 
 use super::foxglove::{Cylinder, LINE_LOOP, Line, Pose, SceneEntity, Solid, Triangles, Vector3};
-use super::scene_drawing::{BOUNDS, HOLE, OBSTACLE, entity, meta};
+use super::scene_style::{BOUNDS, HOLE, OBSTACLE, entity, meta};
 use crate::collision::mesh::load_mesh;
 use crate::collision::{PlacedShape, ShapeSpec};
-use crate::io::Scene;
+use crate::spec::Scene;
 
 /// One entity per obstacle of `scene`.
 pub(super) fn obstacles(scene: &Scene) -> Vec<SceneEntity> {
@@ -14,7 +14,7 @@ pub(super) fn obstacles(scene: &Scene) -> Vec<SceneEntity> {
     let thickness = scene
         .space
         .as_ref()
-        .and_then(|s| s.bounds.as_ref())
+        .and_then(|s| s.bounds())
         .and_then(|b| b.first())
         .map_or(0.1, |x| 0.01 * (x[1] - x[0]).abs());
     for (i, c) in scene.circles.iter().enumerate() {

@@ -3,111 +3,27 @@
 //! (`[space] kind = "arm"`) or from MoveIt files (a planning scene and a motion-plan
 //! request).
 
+use super::arm_model::ArmModel;
 use super::arm_query::{ArmQuery, query_from_request};
-use super::problem_file::{ProblemFile, RobotSpec, SpaceSpec, invalid};
-use super::{LoadedProblem, Scene, load_moveit_request, load_moveit_scene};
+use super::moveit_request::load_moveit_request;
+use super::moveit_scene::load_moveit_scene;
+use super::{AnyProblem, LoadedProblem, RobotFiles};
 use crate::collision::{PlacedShape, World};
-use crate::error::{Error, Result};
-use crate::io::AnyProblem;
+use crate::error::{Error, Result, invalid};
 use crate::problem::{MotionCheck, PlannerParams, Problem};
 use crate::robot::{ArmGroup, Robot, Srdf};
 use crate::space::{Arm, ByEmbedding, StateSpace};
+use crate::spec::{ProblemFile, RobotSpec, Scene, SpaceSpec};
 use crate::validity::{ArmValidity, RakeMotion};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
-
-/// The files of one robot: its URDF, and optionally its SRDF and spherized URDF.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct RobotFiles {
-    /// The URDF.
-    pub urdf: PathBuf,
-    /// The SRDF (planning groups, disabled collision pairs).
-    pub srdf: Option<PathBuf>,
-    /// A URDF whose collision elements are spheres (for `model = "spheres"`).
-    pub spherized: Option<PathBuf>,
-}
-
-impl RobotFiles {
-    /// A URDF with its spherized twin `<stem>_spherized.urdf` beside it, when that exists.
-    pub fn with_urdf(urdf: PathBuf, srdf: Option<PathBuf>) -> Self {
-        let spherized = urdf
-            .file_stem()
-            .map(|stem| urdf.with_file_name(format!("{}_spherized.urdf", stem.to_string_lossy())))
-            .filter(|p| p.is_file() && *p != urdf);
-        Self {
-            urdf,
-            srdf,
-            spherized,
-        }
-    }
-
-    /// The robot files in folder `dir`, found by name: the one `*.urdf` that does not end
-    /// in `_spherized.urdf` is the URDF, `*_spherized.urdf` the spherized model, and the
-    /// one `*.srdf` the SRDF (optional). Several candidates for one role are an error.
-    ///
-    /// ```no_run
-    /// let files = pathmodes::io::RobotFiles::find_in("robots/arm6".as_ref()).unwrap();
-    /// assert!(files.urdf.ends_with("arm6.urdf"));
-    /// ```
-    pub fn find_in(dir: &Path) -> Result<Self> {
-        let entries = std::fs::read_dir(dir).map_err(|source| Error::Io {
-            path: dir.to_path_buf(),
-            source,
-        })?;
-        let mut names: Vec<PathBuf> = entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.is_file())
-            .collect();
-        names.sort();
-        let ends = |p: &PathBuf, suffix: &str| {
-            p.file_name()
-                .is_some_and(|n| n.to_string_lossy().to_ascii_lowercase().ends_with(suffix))
-        };
-        let pick = |role: &str, found: Vec<&PathBuf>| -> Result<Option<PathBuf>> {
-            match found.as_slice() {
-                [] => Ok(None),
-                [one] => Ok(Some((*one).clone())),
-                several => Err(invalid(format!(
-                    "{}: several {role} files ({}); keep one",
-                    dir.display(),
-                    several
-                        .iter()
-                        .map(|p| p.display().to_string())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ))),
-            }
-        };
-        let spherized = pick(
-            "spherized URDF",
-            names
-                .iter()
-                .filter(|p| ends(p, "_spherized.urdf"))
-                .collect(),
-        )?;
-        let urdf = pick(
-            "URDF",
-            names
-                .iter()
-                .filter(|p| ends(p, ".urdf") && !ends(p, "_spherized.urdf"))
-                .collect(),
-        )?
-        .ok_or_else(|| invalid(format!("{}: no *.urdf robot description", dir.display())))?;
-        let srdf = pick("SRDF", names.iter().filter(|p| ends(p, ".srdf")).collect())?;
-        Ok(Self {
-            urdf,
-            srdf,
-            spherized,
-        })
-    }
-}
 
 /// A robot loaded once (kinematics, SRDF, collision model) to make many problems.
 pub struct ArmRobot {
     files: RobotFiles,
     robot: Arc<Robot>,
     srdf: Option<Srdf>,
-    model: super::arm_model::ArmModel,
+    model: ArmModel,
 }
 
 impl ArmRobot {
@@ -116,7 +32,7 @@ impl ArmRobot {
     pub fn load(files: &RobotFiles, model: Option<&str>) -> Result<Self> {
         let robot = Arc::new(Robot::from_urdf_file(&files.urdf)?);
         let srdf = files.srdf.as_deref().map(Srdf::from_file).transpose()?;
-        let model = super::arm_model::ArmModel::load(&robot, srdf.as_ref(), files, model)?;
+        let model = ArmModel::load(&robot, srdf.as_ref(), files, model)?;
         Ok(Self {
             files: files.clone(),
             robot,
@@ -278,16 +194,7 @@ fn arm_scene(
     params: PlannerParams,
 ) -> Scene {
     Scene {
-        space: Some(SpaceSpec {
-            kind: "arm".into(),
-            bounds: None,
-            height: None,
-            rotation_weight: None,
-            radius: None,
-            major_radius: None,
-            minor_radius: None,
-            half_width: None,
-        }),
+        space: Some(SpaceSpec::Arm),
         robot,
         shapes,
         start: query.start.clone(),
@@ -355,9 +262,4 @@ pub(super) fn build_arm(
         .state_from_coordinates(&query.goal)
         .map_err(|e| rename(e, "query.goal"))?;
     arm_problem(file.name, space, validity, start, goal, file.planner)
-}
-
-/// The names of the joints an arm state's coordinates are positions of.
-pub(super) fn joint_names(arm: &ByEmbedding<Arm>) -> Vec<String> {
-    super::arm_model::joint_names(arm)
 }

@@ -6,7 +6,7 @@ use super::cdr::CdrWriter;
 use super::foxglove::{
     Color, LINE_LIST, LINE_LOOP, Line, Pose, SceneEntity, Solid, Triangles, Vector3,
 };
-use super::ros2::{header, pose, time};
+use super::ros2_header::{header, pose, time};
 use super::scene_drawing::{marker_size, scene_update};
 use crate::modes::ModeSet;
 

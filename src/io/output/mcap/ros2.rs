@@ -15,10 +15,10 @@
 //!   start, goal, and every mode as a line strip of its 3-D points).
 
 use super::cdr::CdrWriter;
+use super::ros2_header::{header, pose, time};
 use super::ros2_markers::marker_array;
 use super::ros2_schemas::{DISPLAY_TRAJECTORY, JOINT_TRAJECTORY, MARKER_ARRAY, PATH, ros2_schema};
-use super::schemas::METADATA_NAME;
-use super::writer::VERSION;
+use super::schemas::{METADATA_NAME, VERSION};
 use crate::modes::ModeSet;
 use mcap::records::{MessageHeader, Metadata};
 use mcap::{WriteOptions, Writer};
@@ -29,8 +29,7 @@ use std::io::Cursor;
 /// Euclidean joint-space distance per second, as the default profile's joint states.
 pub const JOINT_SPEED: f64 = 1.0;
 
-/// The frame of every header.
-pub const FRAME: &str = "world";
+pub use super::ros2_header::FRAME;
 
 /// Topic of mode `k`'s joint trajectory.
 pub fn trajectory_topic(k: usize) -> String {
@@ -133,26 +132,6 @@ pub(super) fn ros2_mcap_bytes(set: &ModeSet) -> Result<Vec<u8>, String> {
     .map_err(e)?;
     w.finish().map_err(e)?;
     Ok(w.into_inner().into_inner())
-}
-
-/// `builtin_interfaces/Time` or `Duration` of `nanos` nanoseconds.
-pub(super) fn time(w: &mut CdrWriter, nanos: u64) {
-    let sec = i32::try_from(nanos / 1_000_000_000).unwrap_or(i32::MAX);
-    w.i32(sec);
-    w.u32((nanos % 1_000_000_000) as u32);
-}
-
-/// `std_msgs/Header` at time 0 in [`FRAME`].
-pub(super) fn header(w: &mut CdrWriter) {
-    time(w, 0);
-    w.string(FRAME);
-}
-
-/// `geometry_msgs/Pose`: a position and an (x, y, z, w) quaternion.
-pub(super) fn pose(w: &mut CdrWriter, position: [f64; 3], orientation: [f64; 4]) {
-    for v in position.into_iter().chain(orientation) {
-        w.f64(v);
-    }
 }
 
 /// The times (ns) at which the states are reached: joint-space distance at
