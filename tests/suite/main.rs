@@ -11,6 +11,7 @@ mod common;
 // The library alone.
 mod convergence;
 mod homotopy;
+mod module_cycles;
 mod moveit_requests;
 mod optimizer;
 mod paper_differences;
@@ -48,10 +49,14 @@ mod mcap_python;
 #[cfg(feature = "cli")]
 mod mcap_roundtrip;
 #[cfg(feature = "cli")]
+mod mode_digests;
+#[cfg(feature = "cli")]
 mod progress;
 #[cfg(feature = "cli")]
 mod render;
 #[cfg(feature = "cli")]
 mod robot_inspect;
+#[cfg(feature = "cli")]
+mod run_params;
 #[cfg(feature = "cli")]
 mod verify;

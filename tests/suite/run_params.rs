@@ -3,7 +3,7 @@
 //! table, in the JSON and in the MCAP file, so that a result can be reproduced from its
 //! own record.
 
-mod common;
+use crate::common;
 
 use pathmodes::ModeSet;
 use std::process::Command;

@@ -3,10 +3,10 @@
 //! `pathmodes run FILE --seed S --json OUT` per world and seed, so that a change meant to
 //! keep behaviour (a refactoring) is checked bit for bit on every scenario.
 //!
-//! Regenerate with `PATHMODES_RECORD_DIGESTS=1 cargo test --release --test mode_digests`
+//! Regenerate with `PATHMODES_RECORD_DIGESTS=1 cargo test --release --test suite mode_digests::`
 //! only when a change is *meant* to change modes (and say so in its commit).
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -196,8 +196,8 @@ fn write_recorded(outcomes: &BTreeMap<String, Outcome>) {
     let mut text = String::from(
         "# Digests (64-bit FNV-1a of the canonical JSON text) of the `modes` array of\n\
          # `pathmodes run worlds/WORLD.toml --seed S --json OUT`, checked by\n\
-         # tests/mode_digests.rs. Regenerate them\n\
-         # (`PATHMODES_RECORD_DIGESTS=1 cargo test --release --test mode_digests`) ONLY when a\n\
+         # tests/suite/mode_digests.rs. Regenerate them\n\
+         # (`PATHMODES_RECORD_DIGESTS=1 cargo test --release --test suite mode_digests::`) ONLY when a\n\
          # change is meant to change modes; for any other change a mismatch is a bug.\n",
     );
     text.push_str(&format!("commit = \"{commit}\"\n\n[digests]\n"));
