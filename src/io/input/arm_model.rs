@@ -2,9 +2,8 @@
 //! checker built from it (the one place the problem inputs meet the robot model).
 
 use super::RobotFiles;
-use super::problem_file::invalid;
 use crate::collision::World;
-use crate::error::Result;
+use crate::error::{Result, invalid};
 use crate::robot::{ArmGroup, CollisionModel, Robot, RobotCollider, Srdf};
 use crate::space::Arm;
 use crate::validity::ArmValidity;
@@ -102,9 +101,4 @@ impl ArmModel {
             validity
         })
     }
-}
-
-/// The names of the joints an arm state's coordinates are positions of.
-pub(super) fn joint_names(arm: &Arm) -> Vec<String> {
-    arm.joint_names()
 }
