@@ -197,7 +197,8 @@ fn simplified_length<S: StateSpace>(p: &Problem<S>, mut path: Vec<S::State>, see
     p.path_cost(&path)
 }
 
-fn median(mut xs: Vec<f64>) -> Option<f64> {
+/// The median (the mean of the middle two for an even count); `None` when empty.
+pub(super) fn median(mut xs: Vec<f64>) -> Option<f64> {
     if xs.is_empty() {
         return None;
     }

@@ -5,6 +5,7 @@
 
 use super::args::BenchStabilityArgs;
 use super::mbm::find_problems;
+use super::roadmap::median;
 use anyhow::Context;
 use pathmodes::io::{ArmRobot, LoadedProblem, RobotFiles, load_problem, write_atomic};
 use pathmodes::modes::{Estimator, Termination, same_mode};
@@ -245,11 +246,10 @@ fn summarize(entries: &[ProblemEntry], seeds: u64) -> Summary {
         stable += s;
         candidates += c;
     }
-    let mut times: Vec<f64> = entries
+    let times: Vec<f64> = entries
         .iter()
         .flat_map(|e| e.runs.iter().map(|r| r.time_s))
         .collect();
-    times.sort_by(f64::total_cmp);
     Summary {
         problems: entries.len(),
         seeds,
@@ -257,17 +257,7 @@ fn summarize(entries: &[ProblemEntry], seeds: u64) -> Summary {
         stable_share: (candidates > 0).then(|| stable as f64 / candidates as f64),
         converged_runs: entries.iter().map(|e| e.converged_runs).sum(),
         runs: entries.iter().map(|e| e.runs.len()).sum(),
-        median_time_s: median(&times),
-    }
-}
-
-/// The median of sorted numbers (the mean of the middle two for an even count).
-fn median(sorted: &[f64]) -> Option<f64> {
-    let n = sorted.len();
-    match n {
-        0 => None,
-        _ if n % 2 == 1 => Some(sorted[n / 2]),
-        _ => Some(0.5 * (sorted[n / 2 - 1] + sorted[n / 2])),
+        median_time_s: median(times),
     }
 }
 
@@ -298,7 +288,7 @@ mod tests {
         assert_eq!(stable_counts(&[], 3), (0, 0));
         // One seed: every mode it found is stable.
         assert_eq!(stable_counts(&[mode(1.0, 1)], 1), (1, 1));
-        assert_eq!(median(&[1.0, 2.0, 4.0]), Some(2.0));
-        assert_eq!(median(&[1.0, 2.0, 4.0, 5.0]), Some(3.0));
+        assert_eq!(median(vec![4.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(vec![1.0, 2.0, 4.0, 5.0]), Some(3.0));
     }
 }
