@@ -11,8 +11,8 @@
 
 use clap::Parser;
 use pathmodes::io::{load_problem, write_atomic};
-use pathmodes::modes::{PerturbOptions, perturbed_paths};
-use pathmodes::{Estimator, with_problem};
+use pathmodes::modes::PerturbOptions;
+use pathmodes::pipeline::RunOptions;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -51,10 +51,10 @@ fn main() -> anyhow::Result<()> {
         jitter: args.jitter,
         seed: args.seed,
     };
-    let (mode_count, paths) = with_problem!(&loaded.problem, p => {
-        let modes: Vec<_> = Estimator::new(p).run().modes.into_iter().map(|m| m.path).collect();
-        (modes.len(), perturbed_paths(p, &modes, &options))
-    });
+    let set = loaded.problem.run(&RunOptions::default())?;
+    let modes: Vec<Vec<Vec<f64>>> = set.modes.into_iter().map(|m| m.states).collect();
+    let mode_count = modes.len();
+    let paths = loaded.problem.perturbed_paths(&modes, &options)?;
     let mut text = String::new();
     for (_, states) in &paths {
         writeln!(text, "{}", serde_json::json!({ "states": states }))?;

@@ -12,6 +12,9 @@ use crate::spec::Scene;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
+mod stages;
+pub use stages::RoadmapTrial;
+
 /// How to run a problem.
 ///
 /// ```

@@ -5,9 +5,8 @@
 use crate::common;
 
 use pathmodes::io::{RecordedPath, load_problem};
-use pathmodes::modes::{CompressOptions, Compression, PerturbOptions, compress, perturbed_paths};
-use pathmodes::optimize::Simplifier;
-use pathmodes::{Estimator, with_problem};
+use pathmodes::modes::{CompressOptions, Compression, PerturbOptions};
+use pathmodes::pipeline::RunOptions;
 use std::collections::BTreeMap;
 use std::process::Command;
 
@@ -15,21 +14,27 @@ use std::process::Command;
 /// compression; returns (modes found by the run, source mode of each path, compression).
 fn perturb_and_compress(world: &str, amplitude: f64) -> (usize, Vec<usize>, Compression) {
     let loaded = load_problem(&common::root().join(world)).unwrap();
-    with_problem!(&loaded.problem, p => {
-        let modes: Vec<_> = Estimator::new(p).run().modes.into_iter().map(|m| m.path).collect();
-        let options = PerturbOptions { count: 1000, states: 120, amplitude, jitter: 0.02, seed: 7 };
-        let paths = perturbed_paths(p, &modes, &options);
-        let records: Vec<RecordedPath> = paths
-            .iter()
-            .map(|(_, states)| RecordedPath {
-                source: String::new(),
-                line: None,
-                states: Ok(states.clone()),
-            })
-            .collect();
-        let result = compress(p, &Simplifier::default(), &records, &CompressOptions::default());
-        (modes.len(), paths.iter().map(|(k, _)| *k).collect(), result)
-    })
+    let problem = &loaded.problem;
+    let set = problem.run(&RunOptions::default()).unwrap();
+    let modes: Vec<Vec<Vec<f64>>> = set.modes.into_iter().map(|m| m.states).collect();
+    let options = PerturbOptions {
+        count: 1000,
+        states: 120,
+        amplitude,
+        jitter: 0.02,
+        seed: 7,
+    };
+    let paths = problem.perturbed_paths(&modes, &options).unwrap();
+    let records: Vec<RecordedPath> = paths
+        .iter()
+        .map(|(_, states)| RecordedPath {
+            source: String::new(),
+            line: None,
+            states: Ok(states.clone()),
+        })
+        .collect();
+    let result = problem.compress(&records, &CompressOptions::default());
+    (modes.len(), paths.iter().map(|(k, _)| *k).collect(), result)
 }
 
 /// Every path is in a mode, and the modes of the paths correspond one to one to the
@@ -76,14 +81,14 @@ fn a_thousand_perturbed_torus_paths_compress_to_their_modes() {
 #[test]
 fn the_result_does_not_depend_on_the_number_of_threads() {
     let loaded = load_problem(&common::root().join("worlds/plane-two-discs.toml")).unwrap();
-    let pathmodes::io::AnyProblem::Plane(p) = &loaded.problem else {
-        panic!("a plane problem")
-    };
-    let modes: Vec<_> = Estimator::new(p)
-        .run()
+    let p = &loaded.problem;
+    assert_eq!(p.kind(), "plane");
+    let modes: Vec<Vec<Vec<f64>>> = p
+        .run(&RunOptions::default())
+        .unwrap()
         .modes
         .into_iter()
-        .map(|m| m.path)
+        .map(|m| m.states)
         .collect();
     let options = PerturbOptions {
         count: 300,
@@ -93,7 +98,9 @@ fn the_result_does_not_depend_on_the_number_of_threads() {
         jitter: 0.1,
         seed: 11,
     };
-    let records: Vec<RecordedPath> = perturbed_paths(p, &modes, &options)
+    let records: Vec<RecordedPath> = p
+        .perturbed_paths(&modes, &options)
+        .unwrap()
         .into_iter()
         .map(|(_, states)| RecordedPath {
             source: String::new(),
@@ -112,8 +119,7 @@ fn the_result_does_not_depend_on_the_number_of_threads() {
             .num_threads(threads)
             .build()
             .unwrap();
-        let mut c =
-            pool.install(|| compress(p, &Simplifier::default(), &records, &compress_options));
+        let mut c = pool.install(|| p.compress(&records, &compress_options));
         c.time_s = 0.0;
         c
     };

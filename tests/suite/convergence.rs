@@ -4,9 +4,7 @@
 use crate::common;
 
 use pathmodes::io::load_problem;
-use pathmodes::optimize::Simplifier;
-use pathmodes::prelude::*;
-use pathmodes::{Estimator, with_problem};
+use pathmodes::pipeline::RunOptions;
 
 #[test]
 fn converged_modes_stay_put_under_50_more_iterations() {
@@ -26,25 +24,20 @@ fn converged_modes_stay_put_under_50_more_iterations() {
     ] {
         let file = common::root().join(format!("worlds/{name}.toml"));
         let problem = load_problem(&file).unwrap().problem;
-        with_problem!(&problem, p => {
-            let estimate = Estimator::new(p).run();
-            let optimizer = Simplifier::default();
-            for (k, mode) in estimate.modes.iter().filter(|m| m.converged).enumerate() {
-                let mut path = mode.path.clone();
-                for i in 0..50 {
-                    path = optimizer.iterate(p, &path, 1_000_000 + i);
-                }
-                let after = p.path_cost(&path);
-                let drop = (mode.cost - after) / mode.cost;
-                assert!(
-                    drop < 0.01,
-                    "{name} mode {k}: cost {} fell to {after} ({:.2}%) in 50 more iterations",
-                    mode.cost,
-                    drop * 100.0
-                );
-                checked += 1;
-            }
-        });
+        let estimate = problem.run(&RunOptions::default()).unwrap();
+        for (k, mode) in estimate.modes.iter().filter(|m| m.converged).enumerate() {
+            let (_, after) = problem
+                .iterate_optimizer(&mode.states, 50, 1_000_000)
+                .unwrap();
+            let drop = (mode.cost - after) / mode.cost;
+            assert!(
+                drop < 0.01,
+                "{name} mode {k}: cost {} fell to {after} ({:.2}%) in 50 more iterations",
+                mode.cost,
+                drop * 100.0
+            );
+            checked += 1;
+        }
     }
     assert!(checked >= 10, "only {checked} converged modes checked");
 }

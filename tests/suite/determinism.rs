@@ -45,8 +45,7 @@ fn same_seed_same_modes_at_one_and_two_threads() {
 /// The modes of a run inside a rayon pool of `threads` threads (in-process).
 fn modes_in_pool(file: &str, threads: usize) -> Vec<(u64, Vec<Vec<f64>>)> {
     use pathmodes::io::load_problem;
-    use pathmodes::prelude::*;
-    use pathmodes::{Estimator, with_problem};
+    use pathmodes::pipeline::RunOptions;
     let mut problem = load_problem(&common::root().join(file)).unwrap().problem;
     problem.params_mut().seed = 5;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -54,14 +53,12 @@ fn modes_in_pool(file: &str, threads: usize) -> Vec<(u64, Vec<Vec<f64>>)> {
         .build()
         .unwrap();
     pool.install(|| {
-        with_problem!(&problem, p => {
-            let e = Estimator::new(p).run();
-            assert_eq!(e.termination, pathmodes::Termination::Converged, "{file}");
-            e.modes
-                .iter()
-                .map(|m| (m.cost.to_bits(), m.path.iter().map(|s| p.space.coordinates(s)).collect()))
-                .collect()
-        })
+        let e = problem.run(&RunOptions::default()).unwrap();
+        assert_eq!(e.termination, pathmodes::Termination::Converged, "{file}");
+        e.modes
+            .iter()
+            .map(|m| (m.cost.to_bits(), m.states.clone()))
+            .collect()
     })
 }
 

@@ -5,8 +5,9 @@
 use pathmodes::homotopy::label;
 use pathmodes::io::{LoadedProblem, Scene, load_problem};
 use pathmodes::modes::densify;
+use pathmodes::pipeline::RunOptions;
 use pathmodes::prelude::*;
-use pathmodes::{Estimator, Problem, with_problem};
+use pathmodes::{Problem, with_problem};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
@@ -241,8 +242,7 @@ fn paper_surfaces_label_modes_apart() {
         for seed in [1, 2, 3] {
             let mut loaded = world(name);
             loaded.problem.params_mut().seed = seed;
-            let mut set =
-                with_problem!(&loaded.problem, p => Estimator::new(p).run().to_mode_set(p));
+            let mut set = loaded.problem.run(&RunOptions::default()).unwrap();
             set.scene = Some(loaded.scene.clone());
             pathmodes::homotopy::label_modes(&mut set);
             let classes = set.classes.clone().expect("surface modes are labelled");

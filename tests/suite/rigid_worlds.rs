@@ -4,9 +4,10 @@
 
 use crate::common;
 
+use pathmodes::Termination;
 use pathmodes::io::load_problem;
 use pathmodes::modes::ModeSet;
-use pathmodes::{Estimator, Termination, with_problem};
+use pathmodes::pipeline::RunOptions;
 
 /// The modes of `worlds/<name>.toml` for `seed`, which must have converged.
 fn modes(name: &str, seed: u64) -> ModeSet {
@@ -15,7 +16,7 @@ fn modes(name: &str, seed: u64) -> ModeSet {
         .unwrap_or_else(|e| panic!("{}: {e}", file.display()))
         .problem;
     problem.params_mut().seed = seed;
-    let set = with_problem!(&problem, p => Estimator::new(p).run().to_mode_set(p));
+    let set = problem.run(&RunOptions::default()).unwrap();
     assert_eq!(
         set.termination,
         Termination::Converged,

@@ -4,10 +4,11 @@
 use crate::common;
 
 use pathmodes::io::load_problem;
+use pathmodes::pipeline::RunOptions;
 use pathmodes::planners::{RrtConnect, SeedPlanner};
 use pathmodes::prelude::*;
 use pathmodes::space::PlannerRng;
-use pathmodes::{Estimator, Problem, with_problem};
+use pathmodes::{Problem, with_problem};
 use rand::SeedableRng;
 
 /// Plan with `seed`, check the path, and return its coordinates.
@@ -107,10 +108,8 @@ fn the_estimator_reports_its_first_path_with_and_without_a_seed_planner() {
     for seed_planner in [SeedPlanner::RrtConnect, SeedPlanner::None] {
         let mut problem = load_problem(&file).unwrap().problem;
         problem.params_mut().seed_planner = seed_planner;
-        let (first, total, modes) = with_problem!(&problem, p => {
-            let e = Estimator::new(p).run();
-            (e.first_path_s, e.time_s, e.modes.len())
-        });
+        let e = problem.run(&RunOptions::default()).unwrap();
+        let (first, total, modes) = (e.first_path_s, e.time_s, e.modes.len());
         let first = first.expect("a first path");
         assert!(
             first > 0.0 && first <= total,
@@ -130,9 +129,7 @@ fn mode_set_json_has_first_path_s_as_number_or_null() {
         let mut problem = load_problem(&file).unwrap().problem;
         problem.params_mut().seed_planner = seed_planner;
         problem.params_mut().max_iterations = max_iterations;
-        let json = with_problem!(&problem, p => {
-            serde_json::to_value(Estimator::new(p).run().to_mode_set(p)).unwrap()
-        });
+        let json = serde_json::to_value(problem.run(&RunOptions::default()).unwrap()).unwrap();
         let first = &json["first_path_s"];
         match seed_planner {
             SeedPlanner::RrtConnect => assert!(first.as_f64().is_some_and(|t| t > 0.0), "{json}"),

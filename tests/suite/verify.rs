@@ -4,9 +4,10 @@
 
 use crate::common;
 
+use pathmodes::ModeSet;
 use pathmodes::homotopy::{label_modes, taut_paths, verify};
 use pathmodes::io::load_problem;
-use pathmodes::{Estimator, ModeSet, with_problem};
+use pathmodes::pipeline::RunOptions;
 use std::process::Command;
 
 /// The worlds the ground truth covers: plane, polygons only, point robot.
@@ -26,7 +27,7 @@ fn polygon_worlds() -> Vec<std::path::PathBuf> {
 fn run(file: &std::path::Path, seed: u64) -> ModeSet {
     let mut loaded = load_problem(file).expect("world loads");
     loaded.problem.params_mut().seed = seed;
-    let mut set = with_problem!(&loaded.problem, p => Estimator::new(p).run().to_mode_set(p));
+    let mut set = loaded.problem.run(&RunOptions::default()).unwrap();
     set.scene = Some(loaded.scene);
     label_modes(&mut set);
     set

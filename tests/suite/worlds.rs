@@ -2,8 +2,9 @@
 
 use crate::common;
 
+use pathmodes::Termination;
 use pathmodes::io::load_problem;
-use pathmodes::{Estimator, Termination, with_problem};
+use pathmodes::pipeline::RunOptions;
 
 #[test]
 fn every_world_finds_its_expected_modes() {
@@ -24,10 +25,8 @@ fn every_world_finds_its_expected_modes() {
         for seed in [1, 2] {
             let mut problem = load_problem(file).unwrap().problem;
             problem.params_mut().seed = seed;
-            let (n, termination) = with_problem!(&problem, p => {
-                let e = Estimator::new(p).run();
-                (e.modes.len(), e.termination)
-            });
+            let e = problem.run(&RunOptions::default()).unwrap();
+            let (n, termination) = (e.modes.len(), e.termination);
             let ok = termination == Termination::Converged
                 && expect.modes.is_none_or(|m| m == n)
                 && expect.modes_min.is_none_or(|m| n >= m)
@@ -53,7 +52,7 @@ fn two_walls_modes_pass_through_windows() {
     let root = env!("CARGO_MANIFEST_DIR");
     let file = std::path::Path::new(root).join("worlds/se3-two-walls.toml");
     let problem = load_problem(&file).unwrap().problem;
-    let set = with_problem!(&problem, p => Estimator::new(p).run().to_mode_set(p));
+    let set = problem.run(&RunOptions::default()).unwrap();
     // (y, z) centres of the 1 × 1 m windows of the walls at x = 3.5 and x = 6.5.
     let walls: [(f64, &[[f64; 2]]); 2] = [
         (3.5, &[[1.5, 1.0], [4.5, 2.0]]),

@@ -6,16 +6,9 @@
 
 use super::args::BenchRoadmapArgs;
 use anyhow::Context;
-use pathmodes::io::{load_problem, write_atomic};
-use pathmodes::optimize::Simplifier;
-use pathmodes::planners::RrtConnect;
-use pathmodes::prelude::*;
-use pathmodes::roadmap::SparseRoadmap;
-use pathmodes::space::PlannerRng;
-use pathmodes::{Estimator, Problem, with_problem};
-use rand::SeedableRng;
+use pathmodes::io::{AnyProblem, load_problem, write_atomic};
+use pathmodes::pipeline::RunOptions;
 use serde::Serialize;
-use std::time::Instant;
 
 /// One seed's figures.
 #[derive(Clone, Serialize)]
@@ -73,7 +66,7 @@ pub fn bench_roadmap(args: BenchRoadmapArgs) -> anyhow::Result<()> {
         params.time_limit = Some(t);
     }
     params.validate()?;
-    let report = with_problem!(&mut loaded.problem, p => measure(p, &args));
+    let report = measure(&loaded.problem, &args)?;
     println!(
         "{}: M = {}, Δ = {:.4}; medians of {} runs: roadmap {:.4} s, {} vertices; first path {} s, length {}",
         report.problem,
@@ -98,14 +91,15 @@ pub fn bench_roadmap(args: BenchRoadmapArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn measure<S: StateSpace>(p: &mut Problem<S>, args: &BenchRoadmapArgs) -> Report {
-    let runs: Vec<RunFigures> = (0..u64::from(args.runs))
+fn measure(problem: &AnyProblem, args: &BenchRoadmapArgs) -> anyhow::Result<Report> {
+    let params = problem.params();
+    let name = problem.name();
+    let runs = (0..u64::from(args.runs))
         .map(|k| {
             let seed = args.seed + k;
-            let figures = run_once(p, seed);
+            let figures = run_once(problem, seed)?;
             eprintln!(
-                "{} seed {seed}: roadmap {:.4} s ({} vertices{}), first path {:?} s, length {:?}; estimate {:.3} s, {} modes, shortest {:?}",
-                p.name,
+                "{name} seed {seed}: roadmap {:.4} s ({} vertices{}), first path {:?} s, length {:?}; estimate {:.3} s, {} modes, shortest {:?}",
                 figures.roadmap_s,
                 figures.vertices,
                 if figures.roadmap_converged {
@@ -119,16 +113,16 @@ fn measure<S: StateSpace>(p: &mut Problem<S>, args: &BenchRoadmapArgs) -> Report
                 figures.modes,
                 figures.best_mode_length
             );
-            figures
+            Ok(figures)
         })
-        .collect();
+        .collect::<anyhow::Result<Vec<RunFigures>>>()?;
     let pick = |f: fn(&RunFigures) -> Option<f64>| median(runs.iter().filter_map(f).collect());
-    Report {
-        problem: p.name.clone(),
-        space: p.space.kind().into(),
-        max_failures: p.params.max_failures,
-        delta: p.delta(),
-        resolution: p.params.resolution * p.space.maximum_extent(),
+    Ok(Report {
+        problem: name.to_string(),
+        space: problem.kind().into(),
+        max_failures: params.max_failures,
+        delta: problem.delta(),
+        resolution: params.resolution * problem.maximum_extent(),
         median: Medians {
             roadmap_s: pick(|r| Some(r.roadmap_s)).unwrap_or(f64::NAN),
             vertices: pick(|r| Some(r.vertices as f64)).unwrap_or(f64::NAN),
@@ -138,63 +132,29 @@ fn measure<S: StateSpace>(p: &mut Problem<S>, args: &BenchRoadmapArgs) -> Report
             best_mode_length: pick(|r| r.best_mode_length),
         },
         runs,
-    }
+    })
 }
 
-fn run_once<S: StateSpace>(p: &mut Problem<S>, seed: u64) -> RunFigures {
-    let limit = p.params.time_limit.unwrap_or(f64::INFINITY);
-    let started = Instant::now();
-    let mut roadmap = SparseRoadmap::new(p);
-    let mut rng = PlannerRng::seed_from_u64(seed);
-    while !roadmap.converged() && started.elapsed().as_secs_f64() < limit {
-        roadmap.step(p, &mut rng);
-    }
-    let roadmap_s = started.elapsed().as_secs_f64();
-    let stats = roadmap.stats();
-
-    let rrt = RrtConnect {
-        time_limit: p.params.time_limit,
-        ..RrtConnect::default()
-    };
-    let started = Instant::now();
-    let path = rrt.plan(p, &mut PlannerRng::seed_from_u64(seed));
-    let first_path_s = path.as_ref().map(|_| started.elapsed().as_secs_f64());
-    p.params.seed = seed;
-    let estimate = Estimator::new(p).run();
-    RunFigures {
-        estimate_s: estimate.time_s,
-        modes: estimate.modes.len(),
-        best_mode_length: estimate.modes.first().map(|m| m.cost),
+fn run_once(problem: &AnyProblem, seed: u64) -> anyhow::Result<RunFigures> {
+    let trial = problem.roadmap_trial(seed);
+    let mut params = problem.params().clone();
+    params.seed = seed;
+    let set = problem.run(&RunOptions {
+        params: Some(params),
+        ..Default::default()
+    })?;
+    Ok(RunFigures {
+        estimate_s: set.time_s,
+        modes: set.modes.len(),
+        best_mode_length: set.modes.first().map(|m| m.cost),
         seed,
-        roadmap_s,
-        roadmap_converged: roadmap.converged(),
-        vertices: stats.vertices,
-        edges: stats.edges,
-        first_path_s,
-        length: path.map(|path| simplified_length(p, path, seed)),
-    }
-}
-
-/// Iterate the optimizer until the cost has stayed within ε_E for N_E iterations (as a
-/// mode converges in the database); the final length.
-fn simplified_length<S: StateSpace>(p: &Problem<S>, mut path: Vec<S::State>, seed: u64) -> f64 {
-    let simplifier = Simplifier::default();
-    let mut anchor = p.path_cost(&path);
-    let mut stable = 0;
-    for i in 0..1000u64 {
-        path = simplifier.iterate(p, &path, seed.wrapping_mul(1000).wrapping_add(i));
-        let cost = p.path_cost(&path);
-        if (anchor - cost).abs() <= p.params.epsilon_e {
-            stable += 1;
-            if stable >= p.params.n_e {
-                break;
-            }
-        } else {
-            stable = 0;
-            anchor = cost;
-        }
-    }
-    p.path_cost(&path)
+        roadmap_s: trial.roadmap_s,
+        roadmap_converged: trial.roadmap_converged,
+        vertices: trial.stats.vertices,
+        edges: trial.stats.edges,
+        first_path_s: trial.first_path_s,
+        length: trial.first_path_length,
+    })
 }
 
 /// The median (the mean of the middle two for an even count); `None` when empty.

@@ -8,8 +8,8 @@ use super::mbm::find_problems;
 use super::roadmap::median;
 use anyhow::Context;
 use pathmodes::io::{ArmRobot, LoadedProblem, RobotFiles, load_problem, write_atomic};
-use pathmodes::modes::{Estimator, Termination, same_mode};
-use pathmodes::with_problem;
+use pathmodes::modes::Termination;
+use pathmodes::pipeline::RunOptions;
 use serde::Serialize;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -174,41 +174,55 @@ fn run_seeds(
 ) -> anyhow::Result<ProblemEntry> {
     loaded.problem.params_mut().time_limit = Some(args.time_limit);
     loaded.problem.params_mut().validate()?;
-    let (runs, mut modes) = with_problem!(&mut loaded.problem, p => {
-        let mut runs = Vec::new();
-        // Each distinct mode: a representative path (the first seed's), its least cost
-        // and the seeds that found it.
-        let mut distinct: Vec<(Vec<_>, f64, Vec<u64>)> = Vec::new();
-        for seed in 1..=args.seeds {
-            p.params.seed = seed;
-            let estimate = Estimator::new(p).with_interrupt(stop.clone()).run();
-            runs.push(RunEntry {
-                seed,
-                modes: estimate.modes.len(),
-                termination: estimate.termination.to_string(),
-                time_s: estimate.time_s,
-            });
-            for mode in &estimate.modes {
-                match distinct.iter_mut().find(|d| same_mode(p, &d.0, &mode.path)) {
-                    Some(d) => {
-                        d.1 = d.1.min(mode.cost);
-                        if !d.2.contains(&seed) {
-                            d.2.push(seed);
-                        }
-                    }
-                    None => distinct.push((mode.path.clone(), mode.cost, vec![seed])),
+    let problem = &loaded.problem;
+    let mut runs = Vec::new();
+    // Each distinct mode: a representative path (the first seed's), its least cost and
+    // the seeds that found it.
+    let mut distinct: Vec<(Vec<Vec<f64>>, f64, Vec<u64>)> = Vec::new();
+    for seed in 1..=args.seeds {
+        let mut params = problem.params().clone();
+        params.seed = seed;
+        let set = problem.run(&RunOptions {
+            params: Some(params),
+            interrupt: Some(stop.clone()),
+            ..Default::default()
+        })?;
+        runs.push(RunEntry {
+            seed,
+            modes: set.modes.len(),
+            termination: set.termination.to_string(),
+            time_s: set.time_s,
+        });
+        for mode in &set.modes {
+            let mut found = None;
+            for (k, d) in distinct.iter().enumerate() {
+                if problem.same_mode(&d.0, &mode.states)? {
+                    found = Some(k);
+                    break;
                 }
             }
-            if stop.load(Ordering::Relaxed) {
-                break;
+            match found {
+                Some(k) => {
+                    let d = &mut distinct[k];
+                    d.1 = d.1.min(mode.cost);
+                    if !d.2.contains(&seed) {
+                        d.2.push(seed);
+                    }
+                }
+                None => distinct.push((mode.states.clone(), mode.cost, vec![seed])),
             }
         }
-        let modes: Vec<ModeEntry> = distinct
-            .into_iter()
-            .map(|(_, cost, seeds)| ModeEntry { cost, seeds_found: seeds.len() })
-            .collect();
-        (runs, modes)
-    });
+        if stop.load(Ordering::Relaxed) {
+            break;
+        }
+    }
+    let mut modes: Vec<ModeEntry> = distinct
+        .into_iter()
+        .map(|(_, cost, seeds)| ModeEntry {
+            cost,
+            seeds_found: seeds.len(),
+        })
+        .collect();
     modes.sort_by(|a, b| a.cost.total_cmp(&b.cost));
     let (stable, candidates) = stable_counts(&modes, args.seeds);
     Ok(ProblemEntry {

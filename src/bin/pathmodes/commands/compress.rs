@@ -5,18 +5,14 @@ use crate::cli::CompressArgs;
 use anyhow::Context;
 use pathmodes::io::mcap::write_mcap_profile;
 use pathmodes::io::{load_problem, read_path_database, write_atomic};
-use pathmodes::modes::{CompressOptions, compress as compress_paths};
-use pathmodes::optimize::Simplifier;
-use pathmodes::with_problem;
+use pathmodes::modes::CompressOptions;
 
 /// `pathmodes compress`.
 pub fn compress(args: CompressArgs) -> anyhow::Result<()> {
     let loaded = load_problem(&args.problem)?;
     let paths = read_path_database(&args.input)?;
     let options = CompressOptions::default();
-    let result = with_problem!(&loaded.problem, p => {
-        compress_paths(p, &Simplifier::default(), &paths, &options)
-    });
+    let result = loaded.problem.compress(&paths, &options);
     for bad in &result.invalid {
         eprintln!(
             "{}: {}: skipped: {}",
