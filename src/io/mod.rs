@@ -23,19 +23,32 @@ pub use crate::spec::{
 };
 
 /// Run `$body` with `$p` bound to the typed [`Problem`](crate::problem::Problem) inside
-/// an [`AnyProblem`], whatever its space.
+/// an [`AnyProblem`], whatever its space (a `match` with one arm per kind of the
+/// registry).
+///
+/// ```
+/// let loaded = pathmodes::io::load_problem("worlds/torus.toml".as_ref()).unwrap();
+/// let dimension = pathmodes::with_problem!(&loaded.problem, p => {
+///     use pathmodes::prelude::*;
+///     p.space.dimension()
+/// });
+/// assert_eq!(dimension, 2);
+/// ```
 #[macro_export]
 macro_rules! with_problem {
     ($any:expr, $p:ident => $body:expr) => {
+        $crate::for_each_space_kind!($crate::__match_problem!($any, $p, $body))
+    };
+}
+
+/// The `match` of [`with_problem!`], over the registry's list of kinds.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __match_problem {
+    ([$any:expr, $p:ident, $body:expr]
+        $($variant:ident($module:ident::$space:ident) = $name:literal),* $(,)?) => {
         match $any {
-            $crate::io::AnyProblem::Plane($p) => $body,
-            $crate::io::AnyProblem::Sphere($p) => $body,
-            $crate::io::AnyProblem::Torus($p) => $body,
-            $crate::io::AnyProblem::Mobius($p) => $body,
-            $crate::io::AnyProblem::Klein($p) => $body,
-            $crate::io::AnyProblem::Se2($p) => $body,
-            $crate::io::AnyProblem::Se3($p) => $body,
-            $crate::io::AnyProblem::Arm($p) => $body,
+            $($crate::io::AnyProblem::$variant($p) => $body,)*
         }
     };
 }

@@ -3,7 +3,7 @@
 //! A result file carries it (`"scene"` in the JSON) so that `render` and `export` can draw
 //! the obstacles, the start and the goal without the problem file.
 
-use super::{ObstacleSpec, ProblemFile, RobotSpec, SpaceSpec};
+use super::{ObstacleSpec, ProblemFile, RobotRule, RobotSpec, SpaceSpec};
 use crate::collision::PlacedShape;
 use crate::problem::PlannerParams;
 use crate::validity::{Ball, Circle};
@@ -57,7 +57,9 @@ impl Scene {
     /// are known to parse) in `space`; `shapes` are its rigid obstacles, scene imports
     /// included.
     pub(crate) fn of_file(file: &ProblemFile, space: SpaceSpec, shapes: Vec<PlacedShape>) -> Self {
-        let rigid = matches!(space, SpaceSpec::Se2(_) | SpaceSpec::Se3(_));
+        // A ball robot's obstacles are circles, polygons and balls; the others' are
+        // shapes (`shapes`).
+        let balls = space.robot() == RobotRule::Ball;
         let mut scene = Scene {
             space: Some(space),
             robot: file.robot.clone(),
@@ -67,7 +69,7 @@ impl Scene {
             shapes,
             ..Default::default()
         };
-        if !rigid {
+        if balls {
             for table in &file.obstacles {
                 let Ok(o) = toml::Value::Table(table.clone()).try_into::<ObstacleSpec>() else {
                     continue;

@@ -1,28 +1,45 @@
-//! [`AnyProblem`]: a typed problem for whichever space a description named.
+//! [`AnyProblem`]: a typed problem for whichever space a description named; the enum and
+//! the building of a problem file's problem are generated from the registry of kinds.
 
+use crate::error::Result;
 use crate::problem::{PlannerParams, Problem};
-use crate::space::{Arm, Klein, Mobius, Plane, Se2, Se3, Sphere, StateSpace, Torus};
+use crate::space::StateSpace;
+use crate::spec::{BuildContext, ProblemFile, SpaceKind, SpaceSpec, kinds};
 
-/// A typed problem for whichever space the file named.
-pub enum AnyProblem {
-    /// On the plane.
-    Plane(Problem<Plane>),
-    /// On the sphere.
-    Sphere(Problem<Sphere>),
-    /// On the torus.
-    Torus(Problem<Torus>),
-    /// On the Möbius strip.
-    Mobius(Problem<Mobius>),
-    /// On the Klein bottle.
-    Klein(Problem<Klein>),
-    /// A rigid body in the plane.
-    Se2(Problem<Se2>),
-    /// A rigid body in space.
-    Se3(Problem<Se3>),
-    /// A URDF arm (joint space of a planning group), its paths compared by where the end
-    /// effector goes.
-    Arm(Problem<Arm>),
+/// [`AnyProblem`] and [`AnyProblem::build`], from the registry's list of kinds.
+macro_rules! any_problem {
+    ([] $($variant:ident($module:ident::$space:ident) = $name:literal),* $(,)?) => {
+        /// A typed problem for whichever space the file named: one variant per space kind
+        /// (`Plane`, `Sphere`, `Torus`, `Mobius`, `Klein`, `Se2`, `Se3`, `Arm` — an arm's
+        /// paths are compared by where its end effector goes).
+        pub enum AnyProblem {
+            $(
+                #[doc = concat!("In a `", $name, "` space.")]
+                $variant(Problem<kinds::$module::$space>),
+            )*
+        }
+
+        impl AnyProblem {
+            /// The problem of `file`, whose `[space]` is `space` and whose robot has been
+            /// checked against its kind's rule: the kind's
+            /// [`build`](SpaceKind::build).
+            pub(crate) fn build(
+                space: &SpaceSpec,
+                file: ProblemFile,
+                cx: &mut BuildContext,
+            ) -> Result<Self> {
+                match space {
+                    $(SpaceSpec::$variant(spec) => {
+                        <kinds::$module::$space as SpaceKind>::build(spec, file, cx)
+                            .map(AnyProblem::$variant)
+                    })*
+                }
+            }
+        }
+    };
 }
+
+crate::for_each_space_kind!(any_problem!());
 
 impl AnyProblem {
     /// The problem's parameters.

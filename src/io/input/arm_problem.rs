@@ -13,7 +13,7 @@ use crate::error::{Error, Result, invalid};
 use crate::problem::{MotionCheck, PlannerParams, Problem};
 use crate::robot::{ArmGroup, Robot, Srdf};
 use crate::space::{Arm, StateSpace};
-use crate::spec::{ProblemFile, RobotSpec, Scene, SpaceSpec};
+use crate::spec::{ArmSpec, ProblemFile, RobotSpec, Scene, SpaceSpec};
 use crate::validity::{ArmValidity, RakeMotion};
 use std::path::Path;
 use std::sync::Arc;
@@ -194,7 +194,7 @@ fn arm_scene(
     params: PlannerParams,
 ) -> Scene {
     Scene {
-        space: Some(SpaceSpec::Arm),
+        space: Some(SpaceSpec::Arm(ArmSpec)),
         robot,
         shapes,
         start: query.start.clone(),
