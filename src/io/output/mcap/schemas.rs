@@ -5,7 +5,7 @@
 
 use crate::modes::{ModeRecord, Termination};
 use crate::roadmap::RoadmapStats;
-use crate::spec::Scene;
+use crate::spec::{SPACE_KINDS, Scene};
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 
@@ -160,7 +160,7 @@ pub fn problem_schema() -> Value {
         "type": "object",
         "properties": {
             "problem": {"type": "string", "description": "Problem name"},
-            "space": {"type": "string", "description": "Space kind (plane, sphere, torus, mobius, klein, se2, se3, arm)"},
+            "space": {"type": "string", "description": format!("Space kind ({SPACE_KINDS})")},
             "seed": {"type": "integer", "minimum": 0, "description": "Seed of the random number generator"},
             "version": {"type": "string", "description": "Version of pathmodes that wrote the file"},
             "termination": {"type": "string", "enum": ["converged", "time_limit", "iterations", "interrupted"]},
