@@ -1,10 +1,13 @@
-//! The space kinds problem files can name: their registry ([`for_each_space_kind!`](crate::for_each_space_kind),
-//! one line per kind, which also declares the kind's module) and one file per kind, each
-//! with the kind's spec and its [`SpaceKind`](super::SpaceKind) implementation; beside
-//! them, the pieces the kinds' builds share.
+//! The space kinds problem files can name: their registry
+//! ([`for_each_space_kind!`](crate::for_each_space_kind), one line per kind, which also
+//! declares the kind's module) and one file per kind, each with the kind's spec and its
+//! [`SpaceKind`](super::SpaceKind) implementation; beside them, the pieces the kinds'
+//! builds share.
 //!
 //! A new kind is one new file here (its spec, its `SpaceKind` implementation and, for a
-//! new space, the space itself) and one line in the registry.
+//! new space, the space itself) and one line in the registry. `cargo fmt` does not
+//! expand the registry, so it does not reach the kinds' files: format them with
+//! `rustfmt --edition 2024 src/spec/kinds/*.rs` (CI checks them so).
 
 mod finish;
 mod obstacle_worlds;
