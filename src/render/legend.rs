@@ -42,6 +42,7 @@ fn where_(kind: &str) -> String {
         "klein" => "on the Klein bottle".into(),
         "se2" => "in SE(2)".into(),
         "se3" => "in SE(3)".into(),
+        "r3" => "in R³".into(),
         "arm" => "of the arm".into(),
         other => format!("on the {other}"),
     }

@@ -2,6 +2,7 @@
 
 mod arm;
 mod measure;
+mod r3;
 mod se2;
 mod se3;
 mod state_space;
@@ -11,6 +12,7 @@ pub mod sanity;
 
 pub use arm::{Arm, ArmState};
 pub use measure::Measure;
+pub use r3::{R3, R3State};
 pub(crate) use se2::wrap_pi;
 pub use se2::{Se2, Se2State};
 pub use se3::{Se3, Se3State};

@@ -68,6 +68,17 @@ impl RigidValidity {
         }
     }
 
+    /// For the states of an [`R3`](crate::space::R3) space (positions within its
+    /// bounds), checked as [`Se3State`]s with the identity orientation.
+    pub fn r3(space: &crate::space::R3, body: Arc<Body>, world: Arc<World>) -> Self {
+        Self {
+            body,
+            world,
+            bounds: space.bounds(),
+            height: 0.0,
+        }
+    }
+
     /// The body.
     pub fn body(&self) -> &Arc<Body> {
         &self.body

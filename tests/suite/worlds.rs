@@ -49,8 +49,22 @@ fn every_world_finds_its_expected_modes() {
 /// window pairs.
 #[test]
 fn two_walls_modes_pass_through_windows() {
-    let root = env!("CARGO_MANIFEST_DIR");
-    let file = std::path::Path::new(root).join("worlds/se3-two-walls.toml");
+    let (pairs, modes) = window_pairs("worlds/se3-two-walls.toml");
+    assert!(pairs.len() >= 5, "window pairs {pairs:?} of {modes} modes");
+}
+
+/// `r3-two-walls` (the same walls, a ball in the translation-only space): every mode
+/// passes both walls through windows, and the modes take at least four of the six pairs.
+#[test]
+fn r3_two_walls_modes_pass_through_windows() {
+    let (pairs, modes) = window_pairs("worlds/r3-two-walls.toml");
+    assert!(pairs.len() >= 4, "window pairs {pairs:?} of {modes} modes");
+}
+
+/// The (first wall, second wall) windows the modes of a two-walls world pass through
+/// (panicking when a mode crosses a wall outside its windows), and the number of modes.
+fn window_pairs(world: &str) -> (std::collections::BTreeSet<(usize, usize)>, usize) {
+    let file = common::root().join(world);
     let problem = load_problem(&file).unwrap().problem;
     let set = problem.run(&RunOptions::default()).unwrap();
     // (y, z) centres of the 1 × 1 m windows of the walls at x = 3.5 and x = 6.5.
@@ -73,22 +87,20 @@ fn two_walls_modes_pass_through_windows() {
                             [a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])]
                         })
                     })
-                    .unwrap_or_else(|| panic!("mode {k} does not cross the wall at x = {x}"));
+                    .unwrap_or_else(|| {
+                        panic!("{world}: mode {k} does not cross the wall at x = {x}")
+                    });
                 centres
                     .iter()
                     .position(|c| {
                         (crossing[0] - c[0]).abs() <= 0.5 && (crossing[1] - c[1]).abs() <= 0.5
                     })
                     .unwrap_or_else(|| {
-                        panic!("mode {k} crosses x = {x} at {crossing:?}, in no window")
+                        panic!("{world}: mode {k} crosses x = {x} at {crossing:?}, in no window")
                     })
             })
             .collect();
         pairs.insert((windows[0], windows[1]));
     }
-    assert!(
-        pairs.len() >= 5,
-        "window pairs {pairs:?} of {} modes",
-        set.modes.len()
-    );
+    (pairs, set.modes.len())
 }

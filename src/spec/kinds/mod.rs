@@ -39,6 +39,7 @@ macro_rules! for_each_space_kind {
             Klein(klein::Klein) = "klein",
             Se2(se2::Se2) = "se2",
             Se3(se3::Se3) = "se3",
+            R3(r3::R3) = "r3",
             Arm(arm::Arm) = "arm",
         }
     };
