@@ -254,6 +254,37 @@ impl Error {
             _ => 3,
         }
     }
+
+    /// This error of reading a state, said of the state the reader was given as `what`
+    /// (`"query.start"`, `"goal"`, …): a wrong number of coordinates names it in place of
+    /// the generic "state", a senseless value is prefixed with it, other errors (a joint
+    /// out of its limits, which names the joint) stay as they are.
+    ///
+    /// ```
+    /// use pathmodes::Error;
+    /// let short = Error::Dimension { what: "state".into(), space: "plane".into(), expected: 2, got: 3 };
+    /// let Error::Dimension { what, .. } = short.of_state("query.goal") else { panic!() };
+    /// assert_eq!(what, "query.goal");
+    /// let bad = Error::InvalidProblem { message: "plane state [NaN, 1.0] has a non-finite coordinate".into() };
+    /// assert!(bad.of_state("query.start").to_string().contains("query.start: plane state"));
+    /// ```
+    pub fn of_state(self, what: &str) -> Error {
+        match self {
+            Error::Dimension {
+                space,
+                expected,
+                got,
+                ..
+            } => Error::Dimension {
+                what: what.into(),
+                space,
+                expected,
+                got,
+            },
+            Error::InvalidProblem { message } => invalid(format!("{what}: {message}")),
+            other => other,
+        }
+    }
 }
 
 /// An [`Error::InvalidProblem`] saying `message`: the readers' error for a description

@@ -91,21 +91,7 @@ fn build<S: StateSpace + Clone + 'static>(
 fn state<S: StateSpace>(space: &S, coordinates: &[f64], what: &str) -> Result<S::State> {
     space
         .state_from_coordinates(coordinates)
-        .map_err(|e| match e {
-            Error::Dimension {
-                space,
-                expected,
-                got,
-                ..
-            } => Error::Dimension {
-                what: what.into(),
-                space,
-                expected,
-                got,
-            },
-            Error::InvalidProblem { message } => invalid(format!("{what}: {message}")),
-            other => other,
-        })
+        .map_err(|e| e.of_state(what))
 }
 
 fn bounds(kind: &str, bounds: &[[f64; 2]], axes: usize) -> Result<Vec<[f64; 2]>> {

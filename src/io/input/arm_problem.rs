@@ -139,10 +139,10 @@ impl ArmRobot {
         let validity: ArmValidity = self.model.validity(&space, world)?;
         let start = space
             .state_from_coordinates(&query.start)
-            .map_err(|e| rename(e, "start"))?;
+            .map_err(|e| e.of_state("start"))?;
         let goal = space
             .state_from_coordinates(&query.goal)
-            .map_err(|e| rename(e, "goal"))?;
+            .map_err(|e| e.of_state("goal"))?;
         arm_problem(name, space, validity, start, goal, params)
     }
 }
@@ -166,23 +166,6 @@ fn arm_problem(
         }
         None => problem,
     })
-}
-
-fn rename(e: Error, what: &str) -> Error {
-    match e {
-        Error::Dimension {
-            space,
-            expected,
-            got,
-            ..
-        } => Error::Dimension {
-            what: what.into(),
-            space,
-            expected,
-            got,
-        },
-        other => other,
-    }
 }
 
 /// The scene of an arm problem (for results and viewers).
@@ -257,9 +240,9 @@ pub(super) fn build_arm(
     let validity = robot.model.validity(&space, world)?;
     let start = space
         .state_from_coordinates(&query.start)
-        .map_err(|e| rename(e, "query.start"))?;
+        .map_err(|e| e.of_state("query.start"))?;
     let goal = space
         .state_from_coordinates(&query.goal)
-        .map_err(|e| rename(e, "query.goal"))?;
+        .map_err(|e| e.of_state("query.goal"))?;
     arm_problem(file.name, space, validity, start, goal, file.planner)
 }

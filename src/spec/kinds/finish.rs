@@ -1,6 +1,6 @@
 //! [`finish`]: a problem file's problem in its space and world, start and goal read.
 
-use crate::error::{Error, Result, invalid};
+use crate::error::Result;
 use crate::problem::Problem;
 use crate::space::StateSpace;
 use crate::spec::ProblemFile;
@@ -15,27 +15,9 @@ where
 {
     let start = space
         .state_from_coordinates(&file.query.start)
-        .map_err(|e| rename_state(e, "query.start"))?;
+        .map_err(|e| e.of_state("query.start"))?;
     let goal = space
         .state_from_coordinates(&file.query.goal)
-        .map_err(|e| rename_state(e, "query.goal"))?;
+        .map_err(|e| e.of_state("query.goal"))?;
     Problem::new(file.name, space, world, start, goal, file.planner)
-}
-
-fn rename_state(e: Error, what: &str) -> Error {
-    match e {
-        Error::Dimension {
-            space,
-            expected,
-            got,
-            ..
-        } => Error::Dimension {
-            what: what.into(),
-            space,
-            expected,
-            got,
-        },
-        Error::InvalidProblem { message } => invalid(format!("{what}: {message}")),
-        other => other,
-    }
 }
