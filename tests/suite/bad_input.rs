@@ -96,6 +96,16 @@ fn se3(start: &str, pose: &str, extra: &str) -> String {
         .replace("{extra}", extra)
 }
 
+/// The problem `SE3` in the translation-only space `r3`, from `[0.5, 2.0, 0.5]` to `goal`.
+fn r3(goal: &str, extra: &str) -> String {
+    se3("[0.5, 2.0, 0.5]", "{ xyz = [2.0, 2.0, 0.5] }", extra)
+        .replace("kind = \"se3\"", "kind = \"r3\"")
+        .replace(
+            "goal = [3.5, 2.0, 3.5, 0.0, 0.0, 0.0, 1.0]",
+            &format!("goal = {goal}"),
+        )
+}
+
 fn scene(kind: &str, dims: &str, position: &str) -> String {
     SCENE
         .replace("{kind}", kind)
@@ -332,6 +342,11 @@ fn cases() -> Vec<Case> {
              &["planner.stretch"]),
         case("continuous motion on the plane", problem(plane("max_failures = 200", "motion = \"continuous\"")), 3,
              &["continuous", "se2/se3"]),
+        // The translation-only space: three coordinates, discrete motion checks.
+        case("an r3 goal with a quaternion", problem(r3("[3.5, 2.0, 3.5, 0.0, 0.0, 0.0, 1.0]", "")), 3,
+             &["query.goal", "r3", "3"]),
+        case("continuous motion in r3", problem(r3("[3.5, 2.0, 3.5]", "motion = \"continuous\"")), 3,
+             &["continuous", "an r3 space checks motions discretely"]),
         case("missing mesh file", problem(se3(FREE_START, IDENTITY, "").replace("type = \"box\"\nsize = [0.2, 0.2, 0.2]", "type = \"convex_mesh\"\nfile = \"meshes/missing.stl\"")), 4,
              &["missing.stl"]),
         // A closed mesh is a solid: a start wholly inside it (touching no triangle) is in
