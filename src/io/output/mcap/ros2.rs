@@ -18,9 +18,9 @@ use super::cdr::CdrWriter;
 use super::ros2_header::{header, pose, time};
 use super::ros2_markers::marker_array;
 use super::ros2_schemas::{DISPLAY_TRAJECTORY, JOINT_TRAJECTORY, MARKER_ARRAY, PATH, ros2_schema};
-use super::schemas::{METADATA_NAME, VERSION};
+use super::schemas::{VERSION, result_metadata};
 use crate::modes::ModeSet;
-use mcap::records::{MessageHeader, Metadata};
+use mcap::records::MessageHeader;
 use mcap::{WriteOptions, Writer};
 use std::collections::BTreeMap;
 use std::io::Cursor;
@@ -119,17 +119,11 @@ pub(super) fn ros2_mcap_bytes(set: &ModeSet) -> Result<Vec<u8>, String> {
             }
         }
     }
-    let mut metadata = BTreeMap::new();
-    metadata.insert("seed".to_string(), set.seed.to_string());
-    metadata.insert("version".to_string(), VERSION.to_string());
-    metadata.insert("problem".to_string(), set.problem.clone());
-    metadata.insert("space".to_string(), set.space.clone());
-    metadata.insert("ros_distro".to_string(), "humble".to_string());
-    w.write_metadata(&Metadata {
-        name: METADATA_NAME.into(),
-        metadata,
-    })
-    .map_err(e)?;
+    let mut metadata = result_metadata(set);
+    metadata
+        .metadata
+        .insert("ros_distro".to_string(), "humble".to_string());
+    w.write_metadata(&metadata).map_err(e)?;
     w.finish().map_err(e)?;
     Ok(w.into_inner().into_inner())
 }

@@ -26,6 +26,24 @@ pub const METADATA_NAME: &str = "pathmodes";
 /// The version of `pathmodes` written into every file.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
+/// The file-level metadata record of a result (`seed`, `version`, `problem`, `space`),
+/// named [`METADATA_NAME`], which both profiles write.
+pub(super) fn result_metadata(set: &crate::modes::ModeSet) -> mcap::records::Metadata {
+    let metadata = [
+        ("seed", set.seed.to_string()),
+        ("version", VERSION.to_string()),
+        ("problem", set.problem.clone()),
+        ("space", set.space.clone()),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    mcap::records::Metadata {
+        name: METADATA_NAME.into(),
+        metadata,
+    }
+}
+
 /// The joint-state channel of mode `k` (0-based, cheapest first), written for arms.
 ///
 /// ```

@@ -3,14 +3,14 @@
 use super::foxglove::{SCHEMA_SCENE_UPDATE, scene_update_schema};
 use super::scene_drawing::scene_update;
 use super::schemas::{
-    JointStateMessage, METADATA_NAME, ModeMessage, ProblemMessage, SCHEMA_JOINT_STATE, SCHEMA_MODE,
+    JointStateMessage, ModeMessage, ProblemMessage, SCHEMA_JOINT_STATE, SCHEMA_MODE,
     SCHEMA_PROBLEM, TOPIC_MODES, TOPIC_PROBLEM, TOPIC_SCENE, Time, VERSION, joint_state_schema,
-    joint_states_topic, mode_schema, problem_schema,
+    joint_states_topic, mode_schema, problem_schema, result_metadata,
 };
 use crate::error::{Error, Result};
 use crate::io::write_atomic;
 use crate::modes::ModeSet;
-use mcap::records::{MessageHeader, Metadata};
+use mcap::records::MessageHeader;
 use mcap::{WriteOptions, Writer};
 use std::collections::BTreeMap;
 use std::io::Cursor;
@@ -184,16 +184,7 @@ fn mcap_bytes(set: &ModeSet) -> std::result::Result<Vec<u8>, String> {
             }
         }
     }
-    let mut metadata = BTreeMap::new();
-    metadata.insert("seed".to_string(), set.seed.to_string());
-    metadata.insert("version".to_string(), VERSION.to_string());
-    metadata.insert("problem".to_string(), set.problem.clone());
-    metadata.insert("space".to_string(), set.space.clone());
-    w.write_metadata(&Metadata {
-        name: METADATA_NAME.into(),
-        metadata,
-    })
-    .map_err(e)?;
+    w.write_metadata(&result_metadata(set)).map_err(e)?;
     w.finish().map_err(e)?;
     Ok(w.into_inner().into_inner())
 }
