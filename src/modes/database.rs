@@ -36,6 +36,31 @@ pub(crate) fn iteration_seed(seed: u64, id: u64, iteration: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// The path of `mode` after its next optimizer iteration. When that iteration would make
+/// the mode converged (its cost stable for N_E iterations) and the problem asks for the
+/// taut check, the optimizer's stronger local check ([`PathOptimizer::polish`]) runs too,
+/// and a cheaper polished path replaces it. If it is cheaper by more than ε_E, the mode
+/// stays open (its cost moved) and the iterations go on from there; so a mode converges
+/// only where neither the iterations nor the polish improve it by more than ε_E.
+fn next_path<S: StateSpace>(
+    problem: &Problem<S>,
+    optimizer: &dyn PathOptimizer<S>,
+    mode: &Mode<S>,
+) -> Path<S> {
+    let seed = iteration_seed(problem.params.seed, mode.id, mode.iterations);
+    let next = optimizer.iterate(problem, &mode.path, seed);
+    let (eps_e, n_e) = (problem.params.epsilon_e, problem.params.n_e);
+    let cost = problem.path_cost(&next);
+    if problem.params.taut_check
+        && mode.would_converge(cost, eps_e, n_e)
+        && let Some(polished) = optimizer.polish(problem, &next)
+        && problem.path_cost(&polished) < cost
+    {
+        return polished;
+    }
+    next
+}
+
 /// The spacing of the densified paths that equivalence tests compare: ε / 5.
 pub(crate) fn comparison_step<S: StateSpace>(problem: &Problem<S>) -> f64 {
     problem.params.epsilon / 5.0
@@ -56,6 +81,25 @@ fn within<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>, r: f64)
 fn deformable<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
     within(problem, a, b, problem.delta().max(problem.params.epsilon))
         && deforms_into(problem, &a.path, &b.path, 0.5 * problem.params.epsilon)
+}
+
+/// Whether `candidate` is the class of one of `modes`: within 2Δ of it and deforming into
+/// it without collision.
+fn class_among<S: StateSpace>(
+    problem: &Problem<S>,
+    candidate: &Mode<S>,
+    modes: &[Mode<S>],
+) -> bool {
+    let reach = 2.0 * problem.delta().max(problem.params.epsilon);
+    modes.par_iter().any(|m| {
+        within(problem, candidate, m, reach)
+            && deforms_into(
+                problem,
+                &candidate.path,
+                &m.path,
+                0.5 * problem.params.epsilon,
+            )
+    })
 }
 
 /// Whether two modes are one: closer than ε (positions of rigid bodies under
@@ -162,9 +206,7 @@ impl<S: StateSpace> ModeDatabase<S> {
             return false;
         }
         let i = open[rng.random_range(0..open.len())];
-        let mode = &self.modes[i];
-        let seed = iteration_seed(problem.params.seed, mode.id, mode.iterations);
-        let next = optimizer.iterate(problem, &mode.path, seed);
+        let next = next_path(problem, optimizer, &self.modes[i]);
         let (p, eps_e, n_e) = (problem, problem.params.epsilon_e, problem.params.n_e);
         let (id, was) = (self.modes[i].id, self.modes[i].converged);
         self.modes[i].update(p, next, self.step, eps_e, n_e);
@@ -183,11 +225,7 @@ impl<S: StateSpace> ModeDatabase<S> {
     /// be optimized into that mode and merged.
     pub fn has_class_of(&self, problem: &Problem<S>, path: &[S::State]) -> bool {
         let candidate = Mode::new(problem, u64::MAX, path.to_vec(), self.step);
-        let reach = 2.0 * problem.delta().max(problem.params.epsilon);
-        self.modes.par_iter().any(|m| {
-            within(problem, &candidate, m, reach)
-                && deforms_into(problem, path, &m.path, 0.5 * problem.params.epsilon)
-        })
+        class_among(problem, &candidate, &self.modes)
     }
 
     /// Number of modes that have not converged.
@@ -255,12 +293,9 @@ impl<S: StateSpace> ModeDatabase<S> {
             .take(limit)
             .collect();
         open.into_par_iter()
-            .map(|mode| {
-                let seed = iteration_seed(problem.params.seed, mode.id, mode.iterations);
-                Optimized {
-                    id: mode.id,
-                    path: optimizer.iterate(problem, &mode.path, seed),
-                }
+            .map(|mode| Optimized {
+                id: mode.id,
+                path: next_path(problem, optimizer, mode),
             })
             .collect()
     }

@@ -188,13 +188,15 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                         break t;
                     }
                     if params.pair_sweep {
+                        let vertices = roadmap.stats().vertices as f64;
+                        let per_vertex = |share: f64| (share * vertices).round() as usize;
                         let limits = PairLimits {
                             cost_ratio: params
                                 .pair_cost_ratio
                                 .max(1.25 * params.max_cost_ratio.unwrap_or(1.0)),
                             separation: params.epsilon,
-                            max_proposals: roadmap.stats().vertices / 2,
-                            max_examined: 4 * roadmap.stats().vertices,
+                            max_proposals: per_vertex(params.pair_proposals),
+                            max_examined: per_vertex(params.pair_candidates),
                             max_vertices: MAX_PAIR_VERTICES,
                         };
                         let db = &database;

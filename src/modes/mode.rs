@@ -46,6 +46,12 @@ impl<S: StateSpace> Mode<S> {
         }
     }
 
+    /// Whether an iteration that leaves the path at `cost` makes this mode converged
+    /// (what [`update`](Self::update) would decide).
+    pub(crate) fn would_converge(&self, cost: f64, epsilon_e: f64, n_e: u32) -> bool {
+        (self.anchor_cost - cost).abs() <= epsilon_e && self.stable + 1 >= n_e
+    }
+
     /// Replace the path after one optimizer iteration and update convergence.
     pub(crate) fn update(
         &mut self,

@@ -6,7 +6,9 @@ mod pass;
 pub mod passes;
 mod pipeline;
 mod simplifier;
+mod tauten;
 
 pub use optimizer::PathOptimizer;
 pub use pass::{Pass, PassContext};
 pub use simplifier::Simplifier;
+pub use tauten::tauten;

@@ -133,4 +133,15 @@ impl<S: StateSpace> PathOptimizer<S> for Simplifier {
             path.to_vec()
         }
     }
+
+    /// [`tauten`](super::tauten) with the simplifier's deviation bound and vertex cap.
+    fn polish(&self, problem: &Problem<S>, path: &[S::State]) -> Option<Path<S>> {
+        let max_deviation = self.max_deviation * problem.params.epsilon;
+        Some(super::tauten(
+            problem,
+            path,
+            max_deviation,
+            self.max_vertices,
+        ))
+    }
 }

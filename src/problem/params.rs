@@ -46,6 +46,21 @@ pub struct PlannerParams {
     /// Pair proposals cost at most this many times the shortest roadmap path (or
     /// 1.25 × `max_cost_ratio`, if larger).
     pub pair_cost_ratio: f64,
+    /// The pair sweep proposes at most this many paths per roadmap vertex, cheapest
+    /// first. In 3-D rooms, where the pairs of vertices in one wide window are many and
+    /// farther apart than ε, the costlier classes need more (see the measurements in
+    /// `docs/recall.md`).
+    pub pair_proposals: f64,
+    /// The pair sweep examines at most this many candidate pairs per roadmap vertex
+    /// (those that pass the cost bound, cheapest first) for its proposals.
+    pub pair_candidates: f64,
+    /// Before a mode counts as converged, pull its path taut with the optimizer's
+    /// stronger local check ([`PathOptimizer::polish`]); a mode it shortens by more than
+    /// ε_E stays open (an extension of the paper: without it, a path that creeps by less
+    /// than ε_E per iteration is reported as converged, however far from its optimum).
+    ///
+    /// [`PathOptimizer::polish`]: crate::optimize::PathOptimizer::polish
+    pub taut_check: bool,
     /// Report only modes at most this many times as long as the shortest one (none when
     /// absent). Surfaces such as the torus and the Klein bottle have infinitely many
     /// classes of ever longer paths; which of the long ones the roadmap proposes is
@@ -121,6 +136,9 @@ impl Default for PlannerParams {
             final_sweep: true,
             pair_sweep: true,
             pair_cost_ratio: 2.0,
+            pair_proposals: 0.5,
+            pair_candidates: 4.0,
+            taut_check: true,
             max_cost_ratio: None,
             equivalence: Equivalence::Symmetric,
             mode_distance: ModeDistance::Position,
@@ -159,6 +177,8 @@ impl PlannerParams {
         }
         let non_negative = [
             ("stretch", self.stretch),
+            ("pair_proposals", self.pair_proposals),
+            ("pair_candidates", self.pair_candidates),
             ("epsilon_e", self.epsilon_e),
             ("perturb_fraction", self.perturb_fraction),
         ];

@@ -45,36 +45,120 @@ fn every_world_finds_its_expected_modes() {
 }
 
 /// `se3-two-walls`: every mode passes the first wall through one of its two windows and
-/// the second through one of its three, and the modes take at least five of the six
-/// window pairs.
+/// the second through one of its three, one mode per window pair, each within 2 % of the
+/// pair's optimum.
 #[test]
 fn two_walls_modes_pass_through_windows() {
-    let (pairs, modes) = window_pairs("worlds/se3-two-walls.toml");
-    assert!(pairs.len() >= 5, "window pairs {pairs:?} of {modes} modes");
+    // The box's smallest half-width, 0.1 m, in any orientation: the optimum of a point
+    // with that clearance is a lower bound of the body's.
+    one_taut_mode_per_window_pair("worlds/se3-two-walls.toml", 0.1);
 }
 
-/// `r3-two-walls` (the same walls, a ball in the translation-only space): every mode
-/// passes both walls through windows, and the modes take at least four of the six pairs.
+/// `r3-two-walls` (the same walls, a ball in the translation-only space): one mode per
+/// window pair, each within 2 % of the pair's optimum.
 #[test]
 fn r3_two_walls_modes_pass_through_windows() {
-    let (pairs, modes) = window_pairs("worlds/r3-two-walls.toml");
-    assert!(pairs.len() >= 4, "window pairs {pairs:?} of {modes} modes");
+    one_taut_mode_per_window_pair("worlds/r3-two-walls.toml", 0.15); // the ball's radius
 }
 
-/// The (first wall, second wall) windows the modes of a two-walls world pass through
-/// (panicking when a mode crosses a wall outside its windows), and the number of modes.
-fn window_pairs(world: &str) -> (std::collections::BTreeSet<(usize, usize)>, usize) {
+/// The walls' x, the (y, z) centres of their 1 × 1 m windows, their thickness.
+const WALLS: [(f64, &[[f64; 2]]); 2] = [
+    (3.5, &[[1.5, 1.0], [4.5, 2.0]]),
+    (6.5, &[[1.0, 2.0], [3.0, 1.0], [5.0, 2.0]]),
+];
+const WALL_THICKNESS: f64 = 0.3;
+
+/// Checks that the six window pairs are taken by one mode each, at most 2 % above
+/// the pair's optimum for a point `clearance` away from the walls
+/// ([`window_pair_optimum`]).
+fn one_taut_mode_per_window_pair(world: &str, clearance: f64) {
+    let modes = window_pairs(world);
+    let pairs: std::collections::BTreeSet<(usize, usize)> = modes.iter().map(|m| m.0).collect();
+    assert_eq!(pairs.len(), 6, "{world}: window pairs {modes:?}");
+    assert_eq!(modes.len(), 6, "{world}: one mode per pair: {modes:?}");
+    for ((first, second), cost) in &modes {
+        let best = window_pair_optimum(*first, *second, clearance);
+        assert!(
+            *cost <= 1.02 * best,
+            "{world}: windows ({first}, {second}) cost {cost}, optimum {best}"
+        );
+    }
+}
+
+/// The shortest path for a point from start (1, 3, 1.5) to goal (9, 3, 1.5) through the
+/// given windows, each shrunk by `clearance` and crossed as a straight tunnel through its
+/// wall: a convex problem (the sum of the segment lengths between points on the
+/// tunnels' four end rectangles), solved by coordinate descent with golden-section
+/// searches, independently of the planner. The tunnel ignores the rounding of a body's
+/// clearance at the window's edges, so this is an upper bound of the true optimum, within
+/// about a millimetre of it here.
+fn window_pair_optimum(first: usize, second: usize, clearance: f64) -> f64 {
+    let (start, goal) = ([1.0, 3.0, 1.5], [9.0, 3.0, 1.5]);
+    let centres = [WALLS[0].1[first], WALLS[1].1[second]];
+    let half = 0.5 * WALL_THICKNESS;
+    let xs = [
+        WALLS[0].0 - half,
+        WALLS[0].0 + half,
+        WALLS[1].0 - half,
+        WALLS[1].0 + half,
+    ];
+    let boxes: Vec<[f64; 4]> = (0..4)
+        .map(|i| {
+            let [y, z] = centres[i / 2];
+            let r = 0.5 - clearance;
+            [y - r, y + r, z - r, z + r]
+        })
+        .collect();
+    let mut yz: Vec<[f64; 2]> = boxes
+        .iter()
+        .map(|b| [0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])])
+        .collect();
+    let length = |yz: &[[f64; 2]]| -> f64 {
+        let mut points = vec![start];
+        points.extend((0..4).map(|i| [xs[i], yz[i][0], yz[i][1]]));
+        points.push(goal);
+        points
+            .windows(2)
+            .map(|w| {
+                (0..3)
+                    .map(|k| (w[0][k] - w[1][k]).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
+            })
+            .sum()
+    };
+    for _ in 0..200 {
+        for i in 0..4 {
+            for k in 0..2 {
+                let (mut lo, mut hi) = (boxes[i][2 * k], boxes[i][2 * k + 1]);
+                for _ in 0..60 {
+                    let (m1, m2) = (lo + 0.382 * (hi - lo), lo + 0.618 * (hi - lo));
+                    yz[i][k] = m1;
+                    let f1 = length(&yz);
+                    yz[i][k] = m2;
+                    if f1 < length(&yz) {
+                        hi = m2;
+                    } else {
+                        lo = m1;
+                    }
+                }
+                yz[i][k] = 0.5 * (lo + hi);
+            }
+        }
+    }
+    length(&yz)
+}
+
+/// The (first wall, second wall) windows each mode of a two-walls world passes through
+/// (panicking when a mode crosses a wall outside its windows) with the mode's cost in
+/// metres of its positions.
+fn window_pairs(world: &str) -> Vec<((usize, usize), f64)> {
     let file = common::root().join(world);
     let problem = load_problem(&file).unwrap().problem;
     let set = problem.run(&RunOptions::default()).unwrap();
-    // (y, z) centres of the 1 × 1 m windows of the walls at x = 3.5 and x = 6.5.
-    let walls: [(f64, &[[f64; 2]]); 2] = [
-        (3.5, &[[1.5, 1.0], [4.5, 2.0]]),
-        (6.5, &[[1.0, 2.0], [3.0, 1.0], [5.0, 2.0]]),
-    ];
-    let mut pairs = std::collections::BTreeSet::new();
+    let mut modes = Vec::new();
     for (k, mode) in set.modes.iter().enumerate() {
-        let windows: Vec<usize> = walls
+        let windows: Vec<usize> = WALLS
             .iter()
             .map(|(x, centres)| {
                 let crossing = mode
@@ -100,7 +184,17 @@ fn window_pairs(world: &str) -> (std::collections::BTreeSet<(usize, usize)>, usi
                     })
             })
             .collect();
-        pairs.insert((windows[0], windows[1]));
+        let length: f64 = mode
+            .states
+            .windows(2)
+            .map(|w| {
+                (0..3)
+                    .map(|i| (w[0][i] - w[1][i]).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
+            })
+            .sum();
+        modes.push(((windows[0], windows[1]), length));
     }
-    (pairs, set.modes.len())
+    modes
 }

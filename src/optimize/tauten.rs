@@ -1,0 +1,204 @@
+//! [`tauten`]: the stronger local check behind a mode's convergence — pull the path taut
+//! and see whether that gains anything.
+//!
+//! The simplifier's iterations work on a path subdivided into short segments, so each
+//! vertex move changes little: a path that crosses a window of a 3-D wall off its
+//! taut line (high in the window where the shortest crossing is at its lower edge) is
+//! straight between the walls, and lowering the crossing needs a rotation of a whole
+//! straight stretch, which moves of single vertices between close neighbours make by
+//! tiny amounts. Such a path changes by less than ε_E per iteration long before it is
+//! taut, and would be reported as converged (and, beside the taut path of its class,
+//! as a second mode). `tauten` works on the path's bends only: it drops the vertices that
+//! lie on straight stretches, so that each bend's neighbours are the next bends, then
+//! smooths, string-pulls and cuts corners in rounds until a round gains nothing.
+
+use super::passes::{cut_corners, improves, reduce, smooth, within_deviation};
+use crate::problem::{Path, Problem};
+use crate::space::StateSpace;
+
+/// Rounds at most; each round runs the passes below once.
+const MAX_ROUNDS: usize = 200;
+
+/// A round that gains less than this fraction of the path's cost ends the tautening.
+const ROUND_GAIN: f64 = 1e-6;
+
+/// A vertex is on a straight stretch when its two segments are longer than the segment
+/// joining its neighbours by at most this fraction of them.
+const STRAIGHT: f64 = 1e-9;
+
+/// `path` pulled taut within its class, as far as local moves get: the result is valid,
+/// keeps the end points, is not costlier, and no edit moved the path by more than
+/// `max_deviation` (see [`within_deviation`](super::passes::within_deviation)).
+/// Deterministic; it returns `path` itself when nothing was gained.
+///
+/// Vertices are capped at `max_vertices` (corner cuts along curved obstacles add them).
+///
+/// ```
+/// use pathmodes::optimize::tauten;
+/// use pathmodes::problem::{PlannerParams, Problem};
+/// use pathmodes::space::Plane;
+/// use pathmodes::validity::AlwaysValid;
+/// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+/// let p = Problem::new("free", plane, AlwaysValid, [0.0, 5.0], [10.0, 5.0], PlannerParams::default())
+///     .unwrap();
+/// // A straight stretch to a bend 1 high, subdivided: moving one vertex at a time gains
+/// // little; the taut path is the straight line.
+/// let mut path: Vec<[f64; 2]> = (0..=10).map(|i| [i as f64, 5.0 + 0.2 * i.min(10 - i) as f64]).collect();
+/// let taut = tauten(&p, &path, f64::INFINITY, 100);
+/// assert!(p.path_cost(&taut) < 10.0 + 1e-6);
+/// ```
+pub fn tauten<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &[S::State],
+    max_deviation: f64,
+    max_vertices: usize,
+) -> Path<S> {
+    if path.len() < 3 {
+        return path.to_vec();
+    }
+    let extent = problem.space.maximum_extent();
+    let original = problem.path_cost(path);
+    let mut out = path.to_vec();
+    drop_straight(problem, &mut out);
+    let mut step = FIRST_STEP * extent;
+    for _ in 0..MAX_ROUNDS {
+        let before = problem.path_cost(&out);
+        reduce(problem, &mut out, max_deviation);
+        smooth(problem, &mut out, 4, 8, max_deviation);
+        let slid = compass(problem, &mut out, step, max_deviation);
+        cut_corners(
+            problem,
+            &mut out,
+            1e-7 * extent,
+            1e-5 * extent,
+            max_vertices,
+            max_deviation,
+        );
+        drop_straight(problem, &mut out);
+        let after = problem.path_cost(&out);
+        if slid == 0 {
+            step *= 0.5;
+        }
+        if before - after <= ROUND_GAIN * before && step < LAST_STEP * extent {
+            break;
+        }
+    }
+    // Every pass keeps the invariants; this guard only makes the contract unconditional.
+    let kept = out.first() == path.first() && out.last() == path.last();
+    if kept && problem.path_cost(&out) < original && problem.check_path(&out) {
+        out
+    } else {
+        path.to_vec()
+    }
+}
+
+/// The compass moves start at this fraction of the space's extent, halve after each round
+/// in which none succeeded, and stop below [`LAST_STEP`].
+const FIRST_STEP: f64 = 0.02;
+const LAST_STEP: f64 = 1e-5;
+
+/// One sweep of compass moves: each bend vertex, in turn, tries a step of about `step`
+/// (in the space's metric) along each of its coordinates, both ways, and keeps each move
+/// that shortens its two segments and leaves them valid. Where a vertex is pressed
+/// against an obstacle, the move toward its neighbours' midpoint is blocked though a
+/// move along the obstacle would shorten the path (a crossing of a wall's window that
+/// touches the window's side but not its bottom); the coordinate directions include
+/// such a slide. Returns the number of moves.
+fn compass<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    step: f64,
+    max_deviation: f64,
+) -> usize {
+    let space = &problem.space;
+    let mut moves = 0;
+    for i in 1..path.len().saturating_sub(1) {
+        let (a, b) = (path[i - 1].clone(), path[i + 1].clone());
+        let bend = |v: &S::State| space.distance(&a, v) + space.distance(v, &b);
+        if !improves(space.distance(&a, &b), bend(&path[i])) {
+            continue; // straight: no move of this vertex shortens the path
+        }
+        let dimension = space.coordinates(&path[i]).len();
+        for k in 0..2 * dimension {
+            let v = path[i].clone();
+            let mut c = space.coordinates(&v);
+            // A probe step measures how far one unit of this coordinate moves the state.
+            let probe = 1e-3 * step;
+            c[k / 2] += probe;
+            let Ok(probed) = space.state_from_coordinates(&c) else {
+                continue;
+            };
+            let scale = space.distance(&v, &probed);
+            if !(scale.is_finite() && scale > 0.0) {
+                continue;
+            }
+            let mut c = space.coordinates(&v);
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            c[k / 2] += sign * step * probe / scale;
+            let Ok(moved) = space.state_from_coordinates(&c) else {
+                continue;
+            };
+            if space.satisfies_bounds(&moved)
+                && improves(bend(&moved), bend(&v))
+                && within_deviation(
+                    problem,
+                    &[a.clone(), v.clone(), b.clone()],
+                    &[a.clone(), moved.clone(), b.clone()],
+                    max_deviation,
+                )
+                && problem.check_motion(&a, &moved)
+                && problem.check_motion(&moved, &b)
+            {
+                path[i] = moved;
+                moves += 1;
+            }
+        }
+    }
+    moves
+}
+
+/// Drop the vertices that lie on the segment of their neighbours (up to [`STRAIGHT`]),
+/// where that segment is valid.
+fn drop_straight<S: StateSpace>(problem: &Problem<S>, path: &mut Path<S>) {
+    let space = &problem.space;
+    let mut i = 1;
+    while i + 1 < path.len() {
+        let (a, v, b) = (&path[i - 1], &path[i], &path[i + 1]);
+        let bent = space.distance(a, v) + space.distance(v, b);
+        if space.distance(a, b) >= bent * (1.0 - STRAIGHT) && problem.check_motion(a, b) {
+            path.remove(i);
+        } else {
+            i += 1;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::optimize::passes::fixtures::world;
+
+    #[test]
+    fn a_subdivided_detour_above_the_disc_becomes_taut() {
+        let p = world();
+        // Above the disc of radius 1 at (5, 5), far off the tangents, subdivided finely.
+        let mut path = vec![[1.0, 5.0]];
+        path.extend((1..40).map(|i| [1.0 + 0.2 * i as f64, 7.5]));
+        path.push([9.0, 5.0]);
+        assert!(p.check_path(&path));
+        let taut = tauten(&p, &path, f64::INFINITY, 100);
+        assert!(p.check_path(&taut));
+        assert_eq!(taut.first(), path.first());
+        assert_eq!(taut.last(), path.last());
+        let shortest = 2.0 * 15f64.sqrt() + std::f64::consts::PI - 2.0 * 0.25f64.acos();
+        let cost = p.path_cost(&taut);
+        assert!(cost < 1.002 * shortest, "{cost} against {shortest}");
+    }
+
+    #[test]
+    fn a_taut_path_comes_back_unchanged() {
+        let p = world();
+        let straight = vec![[1.0, 1.0], [5.0, 1.0], [9.0, 1.0]];
+        assert_eq!(tauten(&p, &straight, f64::INFINITY, 100), straight);
+    }
+}
