@@ -183,6 +183,50 @@ pub(crate) fn positions<S: StateSpace>(space: &S, path: &[S::State]) -> Option<V
     path.iter().map(|s| space.position(s)).collect()
 }
 
+/// The paths of the keypoints (see [`StateSpace::keypoints`]) along `path`: one track per
+/// keypoint, each with one point per state; `None` for spaces without keypoints. For a
+/// pose space the one track is [`positions`].
+pub(crate) fn keypoint_tracks<S: StateSpace>(
+    space: &S,
+    path: &[S::State],
+) -> Option<Vec<Vec<[f64; 3]>>> {
+    let mut points = Vec::new();
+    let mut tracks: Vec<Vec<[f64; 3]>> = Vec::new();
+    for (i, s) in path.iter().enumerate() {
+        points.clear();
+        space.keypoints(s, &mut points);
+        if i == 0 {
+            tracks = vec![Vec::with_capacity(path.len()); points.len()];
+        }
+        if points.is_empty() || points.len() != tracks.len() {
+            return None;
+        }
+        for (track, p) in tracks.iter_mut().zip(&points) {
+            track.push(*p);
+        }
+    }
+    (!tracks.is_empty()).then_some(tracks)
+}
+
+/// The largest [`point_hausdorff`] of `kind` between the matching tracks of `a` and `b`
+/// (keypoint by keypoint), exact up to `cutoff`: two paths are within ε when every
+/// keypoint's two polylines are. Stops at the first track above `cutoff`.
+pub(crate) fn tracks_hausdorff(
+    a: &[Vec<[f64; 3]>],
+    b: &[Vec<[f64; 3]>],
+    kind: Equivalence,
+    cutoff: f64,
+) -> f64 {
+    let mut worst = 0.0f64;
+    for (ta, tb) in a.iter().zip(b) {
+        worst = worst.max(point_hausdorff(ta, tb, kind, cutoff));
+        if worst > cutoff {
+            break;
+        }
+    }
+    worst
+}
+
 /// The Hausdorff distance of `kind` between two point sequences in R³, exact up to
 /// `cutoff` (above it, some value above `cutoff`).
 pub(crate) fn point_hausdorff(

@@ -5,4 +5,4 @@
 mod hausdorff;
 
 pub use hausdorff::{Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff};
-pub(crate) use hausdorff::{point_hausdorff, positions};
+pub(crate) use hausdorff::{keypoint_tracks, point_hausdorff, positions, tracks_hausdorff};

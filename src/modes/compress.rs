@@ -284,7 +284,7 @@ fn process<S: StateSpace>(
     let mut mode = Mode::new(problem, id, path, step);
     mode.iterations = probes;
     let by_state =
-        problem.params.mode_distance == ModeDistance::State || mode.dense_positions.is_none();
+        problem.params.mode_distance == ModeDistance::State || mode.dense_keypoints.is_none();
     for other in converged {
         if mode.cost < other.cost - problem.params.epsilon_e {
             continue; // a better representative: optimize it and let the merge decide

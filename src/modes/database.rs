@@ -1,7 +1,7 @@
 //! [`ModeDatabase`]: stores candidate paths, optimizes them one iteration at a time and
 //! merges equivalent ones.
 
-use super::{Mode, deforms_into, hausdorff, point_hausdorff};
+use super::{Mode, deforms_into, hausdorff, tracks_hausdorff};
 use crate::optimize::PathOptimizer;
 use crate::problem::{ModeDistance, Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
@@ -45,8 +45,9 @@ pub(crate) fn comparison_step<S: StateSpace>(problem: &Problem<S>) -> f64 {
 fn within<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>, r: f64) -> bool {
     let kind = problem.params.equivalence;
     let by_position = problem.params.mode_distance == ModeDistance::Position;
-    match (&a.dense_positions, &b.dense_positions) {
-        (Some(pa), Some(pb)) if by_position => point_hausdorff(pa, pb, kind, r) < r,
+    // Every keypoint's two tracks within r (the body's position, an arm's links).
+    match (&a.dense_keypoints, &b.dense_keypoints) {
+        (Some(ka), Some(kb)) if by_position => tracks_hausdorff(ka, kb, kind, r) < r,
         _ => hausdorff(&problem.space, &a.dense, &b.dense, kind, r) < r,
     }
 }

@@ -17,7 +17,7 @@ mod termination;
 pub use crate::distance::{
     Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff,
 };
-pub(crate) use crate::distance::{point_hausdorff, positions};
+pub(crate) use crate::distance::{keypoint_tracks, tracks_hausdorff};
 pub use classes::Classes;
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
 pub use database::{ModeDatabase, Optimized, same_mode};

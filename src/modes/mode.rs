@@ -1,6 +1,6 @@
 //! One mode of the database: a path under optimization and its convergence bookkeeping.
 
-use super::{densify, positions};
+use super::{densify, keypoint_tracks};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -23,8 +23,9 @@ pub struct Mode<S: StateSpace> {
     pub(crate) anchor_cost: f64,
     /// The path densified for Hausdorff tests.
     pub(crate) dense: Vec<S::State>,
-    /// The body positions of `dense` (pose spaces only), for position equivalence.
-    pub(crate) dense_positions: Option<Vec<[f64; 3]>>,
+    /// The keypoints of `dense`, one track per keypoint (spaces with keypoints only: for a
+    /// rigid body its one position, for an arm its links), for position equivalence.
+    pub(crate) dense_keypoints: Option<Vec<Vec<[f64; 3]>>>,
 }
 
 impl<S: StateSpace> Mode<S> {
@@ -32,7 +33,7 @@ impl<S: StateSpace> Mode<S> {
     pub fn new(problem: &Problem<S>, id: u64, path: Path<S>, step: f64) -> Self {
         let cost = problem.path_cost(&path);
         let dense = densify(&problem.space, &path, step);
-        let dense_positions = positions(&problem.space, &dense);
+        let dense_keypoints = keypoint_tracks(&problem.space, &dense);
         Self {
             id,
             path,
@@ -42,7 +43,7 @@ impl<S: StateSpace> Mode<S> {
             converged: false,
             anchor_cost: cost,
             dense,
-            dense_positions,
+            dense_keypoints,
         }
     }
 
@@ -68,7 +69,7 @@ impl<S: StateSpace> Mode<S> {
         self.converged = self.stable >= n_e;
         if path != self.path {
             self.dense = densify(&problem.space, &path, step);
-            self.dense_positions = positions(&problem.space, &self.dense);
+            self.dense_keypoints = keypoint_tracks(&problem.space, &self.dense);
             self.path = path;
         }
         self.cost = cost;

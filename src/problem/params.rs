@@ -75,6 +75,11 @@ pub struct PlannerParams {
     /// even an interrupted run returns one) or `"none"` (the first path comes from the
     /// roadmap). See [`SeedPlanner`].
     pub seed_planner: SeedPlanner,
+    /// For arms: the links whose origins tell modes apart, in place of the default
+    /// keypoints (the group's tips and the child link of each of its joints); see
+    /// [`Arm::with_keypoints`](crate::space::Arm::with_keypoints). Not for other spaces.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub keypoints: Option<Vec<String>>,
 }
 
 /// The finest motion-check resolution allowed, as a fraction of the space's extent.
@@ -130,6 +135,7 @@ impl Default for PlannerParams {
             resolution: 0.01,
             perturb_fraction: 0.02,
             seed_planner: SeedPlanner::RrtConnect,
+            keypoints: None,
         }
     }
 }

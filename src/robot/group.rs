@@ -1,12 +1,13 @@
-//! [`ArmGroup`]: the joints a planner moves, and the link whose position stands for the
-//! arm in results (the tip).
+//! [`ArmGroup`]: the joints a planner moves, its tips, and the link whose position stands
+//! for the arm in results (the first tip).
 
 use super::model::Robot;
 use super::srdf::Srdf;
 use crate::error::{Error, Result};
 
 /// A planning group: movable joints of a robot (the coordinates of an
-/// [`Arm`](crate::space::Arm) state, in this order) and its tip link.
+/// [`Arm`](crate::space::Arm) state, in this order) and its tip links (one per chain:
+/// a dual arm has two).
 ///
 /// ```
 /// use pathmodes::robot::{ArmGroup, Robot, Srdf};
@@ -26,6 +27,7 @@ use crate::error::{Error, Result};
 /// let arm = ArmGroup::from_srdf(&robot, &srdf, "arm").unwrap();
 /// assert_eq!(arm.joint_names(&robot), ["shoulder", "wrist"]);
 /// assert_eq!(robot.links()[arm.tip].name, "tool");
+/// assert_eq!(arm.tips, [arm.tip]);
 /// assert_eq!(ArmGroup::all(&robot).joint_names(&robot), ["shoulder", "wrist", "grip"]);
 /// let hand = ArmGroup::from_joint_names(&robot, &["grip"]).unwrap();
 /// assert_eq!(robot.links()[hand.tip].name, "finger");
@@ -38,8 +40,12 @@ pub struct ArmGroup {
     pub name: String,
     /// The group's joints, as indices into [`Robot::joints`], in state order.
     pub joints: Vec<usize>,
-    /// The link whose world position is the arm's point in results.
+    /// The link whose world position is the arm's point in results (the first of
+    /// `tips`, unless a problem file names another).
     pub tip: usize,
+    /// Every tip link of the group: the tip link of each chain in the SRDF's order
+    /// (subgroups included), or the one tip of a group without chains.
+    pub tips: Vec<usize>,
 }
 
 impl ArmGroup {
@@ -47,9 +53,11 @@ impl ArmGroup {
     /// (the root when there is none).
     pub fn all(robot: &Robot) -> ArmGroup {
         let joints = robot.movable_joints().to_vec();
+        let tip = tip_of(robot, &joints);
         ArmGroup {
             name: "all".into(),
-            tip: tip_of(robot, &joints),
+            tip,
+            tips: vec![tip],
             joints,
         }
     }
@@ -76,9 +84,11 @@ impl ArmGroup {
                 message: "a planning group needs at least one joint".into(),
             });
         }
+        let tip = tip_of(robot, &joints);
         Ok(ArmGroup {
             name: "joints".into(),
-            tip: tip_of(robot, &joints),
+            tip,
+            tips: vec![tip],
             joints,
         })
     }
@@ -86,12 +96,13 @@ impl ArmGroup {
     /// The SRDF group `name` with MoveIt's rules: a chain contributes the joints from its
     /// base link to its tip link (and the base link's parent joint), a link its parent
     /// joint, a joint itself, a subgroup all of its own. Of these, the movable joints are
-    /// the group's, in URDF order. The tip is the tip link of the group's last chain, or
-    /// else the child link of its deepest joint.
+    /// the group's, in URDF order. The tips are the tip links of the group's chains (a
+    /// dual arm's two hands), or else the child link of its deepest joint; the first is
+    /// the arm's point in results.
     pub fn from_srdf(robot: &Robot, srdf: &Srdf, name: &str) -> Result<ArmGroup> {
         let mut joints = Vec::new();
-        let mut tip = None;
-        collect(robot, srdf, name, &mut joints, &mut tip, 0)?;
+        let mut tips = Vec::new();
+        collect(robot, srdf, name, &mut joints, &mut tips, 0)?;
         let mut movable: Vec<usize> = joints
             .into_iter()
             .filter(|&j| robot.joints()[j].is_movable())
@@ -106,9 +117,13 @@ impl ArmGroup {
                 ),
             });
         }
+        if tips.is_empty() {
+            tips.push(tip_of(robot, &movable));
+        }
         Ok(ArmGroup {
             name: name.into(),
-            tip: tip.unwrap_or_else(|| tip_of(robot, &movable)),
+            tip: tips[0],
+            tips,
             joints: movable,
         })
     }
@@ -164,7 +179,7 @@ fn collect(
     srdf: &Srdf,
     name: &str,
     joints: &mut Vec<usize>,
-    tip: &mut Option<usize>,
+    tips: &mut Vec<usize>,
     depth: usize,
 ) -> Result<()> {
     let group = srdf.group(name).ok_or_else(|| Error::UnknownGroup {
@@ -201,7 +216,9 @@ fn collect(
             at = robot.joints()[j].parent;
         }
         joints.extend(robot.links()[base].parent_joint);
-        *tip = Some(end);
+        if !tips.contains(&end) {
+            tips.push(end);
+        }
     }
     for l in &group.links {
         joints.extend(robot.links()[link(l)?].parent_joint);
@@ -218,7 +235,7 @@ fn collect(
         joints.push(index);
     }
     for sub in &group.subgroups {
-        collect(robot, srdf, sub, joints, tip, depth + 1)?;
+        collect(robot, srdf, sub, joints, tips, depth + 1)?;
     }
     Ok(())
 }

@@ -21,7 +21,11 @@ pub type ArmState = Vec<f64>;
 /// Joints outside the group stay at the values of a full configuration *template*
 /// (e.g. the Panda's fingers at the request's values). `embed` is the world position of
 /// the group's tip link, so the points of arm results trace the end effector; it is
-/// also the arm's [`position`](StateSpace::position), by which modes are told apart.
+/// also the arm's [`position`](StateSpace::position). Modes are told apart by the
+/// [`keypoints`](StateSpace::keypoints): by default the group's tips (a dual arm's two
+/// hands) and the origin of the child link of each group joint (shoulder, elbow, ...),
+/// or the links of [`Arm::with_keypoints`], so that elbow-up and elbow-down round a post
+/// are two modes though the end effector goes the same way.
 ///
 /// ```
 /// use pathmodes::prelude::*;
@@ -39,8 +43,12 @@ pub type ArmState = Vec<f64>;
 /// let d = arm.distance(&vec![3.0], &vec![-3.0]);
 /// assert!((d - (std::f64::consts::TAU - 6.0)).abs() < 1e-12);
 /// assert_eq!(arm.kind(), "arm");
-/// // Paths are compared by where the tool is: at angle 0 it sits on the base.
+/// // The tool is the arm's point: at angle 0 it sits on the base.
 /// assert_eq!(arm.position(&vec![0.0]), Some(arm.embed(&vec![0.0])));
+/// // Its one keypoint: the tool is both the tip and the turn joint's child link.
+/// assert_eq!(arm.keypoint_names(), ["tool"]);
+/// assert!(arm.clone().with_keypoints(&["base", "tool"]).is_ok());
+/// assert!(arm.with_keypoints(&["hand"]).is_err());
 /// ```
 #[derive(Clone, Debug)]
 pub struct Arm {
@@ -52,6 +60,8 @@ pub struct Arm {
     wraps: Vec<bool>,
     weights: Vec<f64>,
     template: Vec<f64>,
+    /// The links whose origins are the keypoints, in order.
+    keypoint_links: Vec<usize>,
 }
 
 thread_local! {
@@ -91,6 +101,7 @@ impl Arm {
         }
         let weights = vec![1.0; variables.len()];
         let template = robot.neutral_configuration();
+        let keypoint_links = default_keypoints(&robot, &group);
         Ok(Arm {
             robot,
             group,
@@ -99,7 +110,36 @@ impl Arm {
             wraps,
             weights,
             template,
+            keypoint_links,
         })
+    }
+
+    /// Tell modes apart by the origins of the links called `links` (in this order) in
+    /// place of the default keypoints; a name that is not a link of the robot is an
+    /// error naming it.
+    pub fn with_keypoints<S: AsRef<str>>(mut self, links: &[S]) -> Result<Arm> {
+        if links.is_empty() {
+            return Err(Error::InvalidProblem {
+                message: "planner.keypoints needs at least one link".into(),
+            });
+        }
+        let mut chosen = Vec::with_capacity(links.len());
+        for name in links {
+            let name = name.as_ref();
+            let link = self
+                .robot
+                .link_index(name)
+                .ok_or_else(|| Error::MissingLink {
+                    robot: self.robot.name().into(),
+                    referrer: "planner.keypoints".into(),
+                    link: name.into(),
+                })?;
+            if !chosen.contains(&link) {
+                chosen.push(link);
+            }
+        }
+        self.keypoint_links = chosen;
+        Ok(self)
     }
 
     /// Hold the joints outside the group at the values of `configuration` (one value per
@@ -305,11 +345,31 @@ impl StateSpace for Arm {
         })
     }
 
-    /// The end effector's point, [`embed`](StateSpace::embed): two arm paths are one mode
-    /// (under `mode_distance = "position"`, the default) when their end effectors go the
-    /// same way, and the optimizer's locality test measures an edit by how far it moves
-    /// the end effector — as rigid bodies are compared by their origins. (Joint-space
-    /// distances would call two paths that differ only in a wrist turn two modes.)
+    /// The origins of the keypoint links, from one forward-kinematics pass.
+    fn keypoints(&self, s: &ArmState, out: &mut Vec<[f64; 3]>) {
+        SCRATCH.with(|cell| {
+            let mut guard = cell.borrow_mut();
+            let (q, poses) = &mut *guard;
+            self.link_poses_into(s, q, poses);
+            out.extend(self.keypoint_links.iter().map(|&l| {
+                let p = poses[l].translation.vector;
+                [p.x, p.y, p.z]
+            }));
+        })
+    }
+
+    /// The keypoint links' names.
+    fn keypoint_names(&self) -> Vec<String> {
+        self.keypoint_links
+            .iter()
+            .map(|&l| self.robot.links()[l].name.clone())
+            .collect()
+    }
+
+    /// The end effector's point, [`embed`](StateSpace::embed): the optimizer's locality
+    /// test measures an edit by how far it moves the end effector, as rigid bodies are
+    /// measured by their origins. (Modes are told apart by the
+    /// [`keypoints`](StateSpace::keypoints), of which this is the first by default.)
     fn position(&self, s: &ArmState) -> Option<[f64; 3]> {
         Some(self.embed(s))
     }
@@ -330,4 +390,21 @@ impl Measure for Arm {
             .map(|i| self.weights[i] * (self.bounds[i][1] - self.bounds[i][0]))
             .product()
     }
+}
+
+/// The default keypoints of `group`: its tips (the arm's point first), then the child link
+/// of each of its joints, each link once. A link's origin is where the joint that moves
+/// it sits, so these trace the whole arm: shoulder, elbow, wrist and hand(s).
+fn default_keypoints(robot: &Robot, group: &ArmGroup) -> Vec<usize> {
+    let children = group.joints.iter().map(|&j| robot.joints()[j].child);
+    let mut links = Vec::new();
+    for link in std::iter::once(group.tip)
+        .chain(group.tips.iter().copied())
+        .chain(children)
+    {
+        if !links.contains(&link) {
+            links.push(link);
+        }
+    }
+    links
 }

@@ -70,6 +70,36 @@ pub trait StateSpace: Send + Sync {
         None
     }
 
+    /// The 3-D points of a state by which modes are told apart (under
+    /// `mode_distance = "position"`), appended to `out`: always as many, in the order of
+    /// [`keypoint_names`](Self::keypoint_names). The default is the one
+    /// [`position`](Self::position), or none for spaces without positions; an
+    /// [`Arm`](super::Arm) has several (its link origins and tips), so that two arm paths
+    /// are one mode only when the whole arm goes the same way.
+    ///
+    /// ```
+    /// use pathmodes::prelude::*;
+    /// use pathmodes::space::{Plane, Se2};
+    /// let se2 = Se2::new([[0.0, 10.0], [0.0, 10.0]], 0.0, 0.5).unwrap();
+    /// let mut out = Vec::new();
+    /// se2.keypoints(&[1.0, 2.0, 0.5], &mut out);
+    /// assert_eq!(out, [se2.position(&[1.0, 2.0, 0.5]).unwrap()]);
+    /// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+    /// out.clear();
+    /// plane.keypoints(&[1.0, 2.0], &mut out);
+    /// assert!(out.is_empty());
+    /// ```
+    fn keypoints(&self, state: &Self::State, out: &mut Vec<[f64; 3]>) {
+        out.extend(self.position(state));
+    }
+
+    /// The names of the [`keypoints`](Self::keypoints), in order, as results and MCAP
+    /// files write them: `["position"]` by default (spaces without positions have no
+    /// keypoints and never ask).
+    fn keypoint_names(&self) -> Vec<String> {
+        vec!["position".into()]
+    }
+
     /// The pose with the position of `position` and the orientation of `rotation`, for
     /// spaces whose states are poses (position × rotation); `None` (the default) for the
     /// others. The optimizer's [`untwist`](crate::optimize::passes::untwist) pass uses it

@@ -38,6 +38,11 @@ impl RobotRule {
             }
             return Ok(());
         }
+        if file.planner.keypoints.is_some() {
+            return Err(invalid(format!(
+                "planner.keypoints is for an arm (space.kind = \"arm\"), not a {kind} space"
+            )));
+        }
         if let Some(key) = file.robot.arm_keys().first() {
             return Err(invalid(format!(
                 "robot.{key} is for an arm (space.kind = \"arm\"), not a {kind} space"

@@ -11,6 +11,7 @@ mod common;
 // The library alone.
 mod convergence;
 mod homotopy;
+mod keypoints;
 mod module_cycles;
 mod moveit_requests;
 mod optimizer;

@@ -234,9 +234,12 @@ pub(super) fn build_arm(
     // The world's mesh obstacles are relative to the problem file.
     let world_base = base.to_path_buf();
     let world = Arc::new(World::from_specs(&obstacles, &world_base)?);
-    let space = robot
+    let mut space = robot
         .model
         .space(&robot.robot, group, query.template.clone())?;
+    if let Some(links) = &file.planner.keypoints {
+        space = space.with_keypoints(links)?;
+    }
     let validity = robot.model.validity(&space, world)?;
     let start = space
         .state_from_coordinates(&query.start)

@@ -1,0 +1,86 @@
+//! Arm modes are told apart by the whole arm (its keypoints), not by the end effector
+//! alone: two paths of the same tool path but the elbow on different sides are two modes,
+//! unless `planner.keypoints` names the tool only.
+
+use crate::common;
+
+use pathmodes::modes::same_mode;
+use pathmodes::prelude::*;
+use pathmodes::problem::{PlannerParams, Problem};
+use pathmodes::robot::{ArmGroup, Robot, Srdf};
+use pathmodes::space::Arm;
+use pathmodes::validity::AlwaysValid;
+use std::sync::Arc;
+
+/// The project's two-link planar arm (links 0.5 m), group "arm".
+fn planar2() -> Arm {
+    let dir = common::root().join("robots/planar2");
+    let robot = Arc::new(Robot::from_urdf_file(&dir.join("planar2.urdf")).unwrap());
+    let path = dir.join("planar2.srdf");
+    let srdf = Srdf::parse(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
+    let group = ArmGroup::from_srdf(&robot, &srdf, "arm").unwrap();
+    Arm::new(robot, group).unwrap()
+}
+
+fn problem(arm: Arm, start: Vec<f64>, goal: Vec<f64>) -> Problem<Arm> {
+    Problem::new(
+        "free",
+        arm,
+        AlwaysValid,
+        start,
+        goal,
+        PlannerParams::default(),
+    )
+    .unwrap()
+}
+
+/// The other arm pose with the tool at the same place: for equal links the elbow
+/// mirrors about the line from the shoulder to the tool.
+fn other_elbow(q: &[f64]) -> Vec<f64> {
+    vec![q[0] + q[1], -q[1]]
+}
+
+#[test]
+fn the_default_keypoints_are_the_tip_then_the_joints_child_links() {
+    let arm = planar2();
+    assert_eq!(arm.keypoint_names(), ["tool", "upper_arm", "forearm"]);
+    let mut points = Vec::new();
+    arm.keypoints(&vec![0.0, 0.0], &mut points);
+    let expected = [[1.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.5, 0.0, 0.0]];
+    for (p, e) in points.iter().zip(expected) {
+        assert!((0..3).all(|k| (p[k] - e[k]).abs() < 1e-12), "{points:?}");
+    }
+    assert_eq!(Some(points[0]), arm.position(&vec![0.0, 0.0]));
+}
+
+#[test]
+fn elbow_left_and_elbow_right_are_two_modes_though_the_tool_goes_the_same_way() {
+    // Stretched at both ends (where the two poses meet), the tool pulled in to 0.36 m
+    // in the middle with the elbow on one side or the other.
+    let (start, goal) = (vec![-0.1, 0.0], vec![0.1, 0.0]);
+    let middle = vec![-1.2, 2.4];
+    let left = vec![start.clone(), middle.clone(), goal.clone()];
+    let right = vec![start.clone(), other_elbow(&middle), goal.clone()];
+    let arm = planar2();
+    let mut tool = Vec::new();
+    arm.keypoints(&middle, &mut tool);
+    let mut mirrored = Vec::new();
+    arm.keypoints(&other_elbow(&middle), &mut mirrored);
+    assert!((0..3).all(|k| (tool[0][k] - mirrored[0][k]).abs() < 1e-12));
+    let p = problem(arm.clone(), start.clone(), goal.clone());
+    assert!(
+        !same_mode(&p, &left, &right),
+        "the elbows pass 0.52 m apart"
+    );
+    // By the tool alone (what modes were told apart by before keypoints) they are one.
+    let tool_only = problem(arm.with_keypoints(&["tool"]).unwrap(), start, goal);
+    assert!(same_mode(&tool_only, &left, &right));
+}
+
+#[test]
+fn unknown_keypoint_links_are_errors_naming_the_link() {
+    let err = planar2().with_keypoints(&["tool", "elbow"]).unwrap_err();
+    assert!(err.to_string().contains("\"elbow\""), "{err}");
+    assert!(err.to_string().contains("planner.keypoints"), "{err}");
+    assert_eq!(err.exit_code(), 3);
+}
