@@ -161,6 +161,22 @@ fn arm(start: &str, link: &str) -> Vec<(&'static str, Vec<u8>)> {
     ]
 }
 
+/// The files of `files` with `keypoints = {list}` in the problem's `[planner]`.
+fn with_keypoints(
+    mut files: Vec<(&'static str, Vec<u8>)>,
+    list: &str,
+) -> Vec<(&'static str, Vec<u8>)> {
+    let text = String::from_utf8(files[0].1.clone()).expect("the problem is UTF-8");
+    files[0].1 = text
+        .replacen(
+            "[planner]\n",
+            &format!("[planner]\nkeypoints = {list}\n"),
+            1,
+        )
+        .into_bytes();
+    files
+}
+
 struct Case {
     name: &'static str,
     /// Files written to the case's folder: (name, contents).
@@ -223,6 +239,11 @@ fn cases() -> Vec<Case> {
              &["start joint \"shoulder\" at 3.14259", "[-3.14159, 3.14159]"]),
         case("an SRDF entry naming an unknown link", arm("1.0", "lowr"), 0,
              &["warning:", "disable_collisions", "\"lowr\""]),
+        // planner.keypoints: links of the arm only, and for arms only.
+        case("a keypoint naming no link of the arm", with_keypoints(arm("1.0", "lower"), r#"["lower", "hand"]"#), 3,
+             &["planner.keypoints", "\"hand\""]),
+        case("keypoints in a plane problem", problem(plane("max_failures = 200", "max_failures = 200\nkeypoints = [\"tool\"]")), 3,
+             &["planner.keypoints is for an arm"]),
         case("missing query", problem(plane("[query]\nstart = [1.0, 5.0]\ngoal = [9.0, 5.0]\n", "")), 3,
              &["missing field `query`"]),
         case("not UTF-8", vec![("problem.toml", b"name = \"\xff\"".to_vec())], 3,

@@ -61,6 +61,46 @@ fn r3_two_walls_modes_pass_through_windows() {
     assert!(pairs.len() >= 4, "window pairs {pairs:?} of {modes} modes");
 }
 
+/// `arm-elbow-wall`: the two modes pass the wall with the elbow on opposite sides of the
+/// line from the shoulder to the tool, each on one side all the way, while the tool goes
+/// the same way (its two paths closer than ε).
+#[test]
+fn elbow_wall_modes_bend_the_elbow_opposite_ways() {
+    let file = common::root().join("worlds/arm-elbow-wall.toml");
+    let problem = load_problem(&file).unwrap().problem;
+    let epsilon = problem.params().epsilon;
+    let set = problem.run(&RunOptions::default()).unwrap();
+    assert_eq!(set.modes.len(), 2);
+    // The elbow's side: the sign of tool × elbow (the elbow at 0.5 m along joint 1).
+    let side = |mode: &pathmodes::modes::ModeRecord| -> f64 {
+        let crosses: Vec<f64> = mode
+            .states
+            .iter()
+            .zip(&mode.points)
+            .map(|(q, tool)| 0.5 * (tool[0] * q[0].sin() - tool[1] * q[0].cos()))
+            .filter(|c| c.abs() > 1e-6)
+            .collect();
+        assert!(
+            crosses.iter().all(|c| c.signum() == crosses[0].signum()),
+            "the elbow changes sides"
+        );
+        crosses[0].signum()
+    };
+    assert_eq!(side(&set.modes[0]) * side(&set.modes[1]), -1.0);
+    let directed = |a: &[[f64; 3]], b: &[[f64; 3]]| {
+        a.iter()
+            .map(|p| b.iter().map(|q| dist(p, q)).fold(f64::INFINITY, f64::min))
+            .fold(0.0, f64::max)
+    };
+    let (a, b) = (&set.modes[0].points, &set.modes[1].points);
+    let tool = directed(a, b).max(directed(b, a));
+    assert!(tool < epsilon, "the tool paths are {tool} apart");
+}
+
+fn dist(p: &[f64; 3], q: &[f64; 3]) -> f64 {
+    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+}
+
 /// The (first wall, second wall) windows the modes of a two-walls world pass through
 /// (panicking when a mode crosses a wall outside its windows), and the number of modes.
 fn window_pairs(world: &str) -> (std::collections::BTreeSet<(usize, usize)>, usize) {
