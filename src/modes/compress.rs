@@ -319,6 +319,7 @@ fn record<S: StateSpace>(problem: &Problem<S>, mode: &Mode<S>, step: f64) -> Mod
         states: dense.iter().map(|s| problem.space.coordinates(s)).collect(),
         points: dense.iter().map(|s| problem.space.embed(s)).collect(),
         class: None,
+        keypoints: super::ModeKeypoints::of(&problem.space, &dense),
     }
 }
 

@@ -24,7 +24,7 @@ pub use database::{ModeDatabase, Optimized, same_mode};
 pub use deformation::deforms_into;
 pub use estimator::Estimator;
 pub use mode::Mode;
-pub use mode_set::{Estimate, ModeRecord, ModeSet};
+pub use mode_set::{Estimate, ModeKeypoints, ModeRecord, ModeSet};
 pub use path_check::check_recorded_path;
 pub use progress::Progress;
 pub use recorded_path::RecordedPath;

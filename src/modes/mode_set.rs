@@ -1,6 +1,6 @@
 //! [`ModeSet`]: the result of a run, as written to JSON.
 
-use super::{Mode, Termination, densify};
+use super::{Mode, Termination, densify, keypoint_tracks};
 use crate::problem::Problem;
 use crate::roadmap::RoadmapStats;
 use crate::space::StateSpace;
@@ -23,6 +23,50 @@ pub struct ModeRecord {
     /// The mode's homotopy class label where it can be computed exactly; `null` otherwise.
     #[serde(default)]
     pub class: Option<String>,
+    /// For spaces with named keypoints (arms): the path of each keypoint, state by state,
+    /// by which modes are told apart; absent otherwise (and in results written before
+    /// keypoints existed).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub keypoints: Option<ModeKeypoints>,
+}
+
+/// The keypoint paths of one mode (see [`StateSpace::keypoints`]): for an arm its tips
+/// and link origins, each a polyline with one point per state of the mode.
+///
+/// ```
+/// use pathmodes::modes::ModeKeypoints;
+/// let k = ModeKeypoints {
+///     names: vec!["tool".into(), "elbow".into()],
+///     points: vec![vec![[1.0, 0.0, 0.0]], vec![[0.5, 0.0, 0.0]]],
+/// };
+/// assert_eq!(k.track("elbow"), Some(&[[0.5, 0.0, 0.0]][..]));
+/// assert_eq!(k.track("wrist"), None);
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ModeKeypoints {
+    /// The keypoints' names (for an arm, its links), in order.
+    pub names: Vec<String>,
+    /// One polyline per keypoint, in the order of `names`, each with one point per state
+    /// of the mode's `states`.
+    pub points: Vec<Vec<[f64; 3]>>,
+}
+
+impl ModeKeypoints {
+    /// The keypoint paths along `dense`, when `space` names its keypoints.
+    pub(crate) fn of<S: StateSpace>(space: &S, dense: &[S::State]) -> Option<ModeKeypoints> {
+        let names = space.keypoint_names();
+        if names.is_empty() {
+            return None;
+        }
+        let points = keypoint_tracks(space, dense)?;
+        (points.len() == names.len()).then_some(ModeKeypoints { names, points })
+    }
+
+    /// The polyline of the keypoint called `name`.
+    pub fn track(&self, name: &str) -> Option<&[[f64; 3]]> {
+        let i = self.names.iter().position(|n| n == name)?;
+        self.points.get(i).map(Vec::as_slice)
+    }
 }
 
 /// The result of one estimation run: the JSON written by `pathmodes run --json`.
@@ -96,6 +140,7 @@ impl<S: StateSpace> Estimate<S> {
                     states: dense.iter().map(|s| problem.space.coordinates(s)).collect(),
                     points: dense.iter().map(|s| problem.space.embed(s)).collect(),
                     class: None,
+                    keypoints: ModeKeypoints::of(&problem.space, &dense),
                 }
             })
             .collect();

@@ -94,10 +94,10 @@ pub trait StateSpace: Send + Sync {
     }
 
     /// The names of the [`keypoints`](Self::keypoints), in order, as results and MCAP
-    /// files write them: `["position"]` by default (spaces without positions have no
-    /// keypoints and never ask).
+    /// files write them; empty (the default) when the keypoints are just the
+    /// [`position`](Self::position) or none, which results do not repeat.
     fn keypoint_names(&self) -> Vec<String> {
-        vec!["position".into()]
+        Vec::new()
     }
 
     /// The pose with the position of `position` and the orientation of `rotation`, for

@@ -84,3 +84,63 @@ fn unknown_keypoint_links_are_errors_naming_the_link() {
     assert!(err.to_string().contains("planner.keypoints"), "{err}");
     assert_eq!(err.exit_code(), 3);
 }
+
+/// An arm result carries each keypoint's path (the tip's is the mode's `points`), through
+/// JSON and both MCAP profiles; results without keypoints still read.
+#[test]
+fn arm_results_carry_one_polyline_per_keypoint() {
+    use pathmodes::io::{load_problem, mcap};
+    use pathmodes::pipeline::RunOptions;
+    let file = common::root().join("worlds/arm-elbow-wall.toml");
+    let set = load_problem(&file)
+        .unwrap()
+        .problem
+        .run(&RunOptions::default())
+        .unwrap();
+    for mode in &set.modes {
+        let k = mode.keypoints.as_ref().expect("arm modes have keypoints");
+        assert_eq!(k.names, ["tool", "upper_arm", "forearm"]);
+        assert!(k.points.iter().all(|t| t.len() == mode.states.len()));
+        assert_eq!(k.track("tool"), Some(&mode.points[..]));
+    }
+    let json = serde_json::to_value(&set).unwrap();
+    assert_eq!(json["modes"][0]["keypoints"]["names"][2], "forearm");
+    // Without the key (as written before keypoints), the result reads as before.
+    let mut old = json.clone();
+    for m in old["modes"].as_array_mut().unwrap() {
+        m.as_object_mut().unwrap().remove("keypoints");
+    }
+    let old: pathmodes::ModeSet = serde_json::from_value(old).unwrap();
+    assert!(old.modes.iter().all(|m| m.keypoints.is_none()));
+    assert!(mcap::to_mcap_bytes(&old).is_ok());
+    // Default profile: the modes round-trip, and the scene has a strip per keypoint.
+    let bytes = mcap::to_mcap_bytes(&set).unwrap();
+    let back = mcap::parse_mcap(&bytes, "memory".as_ref()).unwrap();
+    assert_eq!(back.set.modes, set.modes);
+    let entities: Vec<String> = mcap::scene_update(&set)
+        .entities
+        .iter()
+        .map(|e| e.id.clone())
+        .collect();
+    for k in 0..set.modes.len() {
+        for name in ["tool", "upper_arm", "forearm"] {
+            let id = format!("mode_{k}_keypoint_{name}");
+            assert!(entities.contains(&id), "{id} in {entities:?}");
+        }
+    }
+    // ROS 2 profile: the markers' namespaces are the entities'.
+    let dir = std::env::temp_dir().join(format!("keypoints-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("ros2.mcap");
+    mcap::write_mcap_profile(&set, &path, mcap::McapProfile::Ros2).unwrap();
+    let raw = std::fs::read(&path).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(in_a_message(&raw, b"mode_1_keypoint_forearm"));
+}
+
+/// Whether `needle` is in the data of a message of the MCAP file `raw`.
+fn in_a_message(raw: &[u8], needle: &[u8]) -> bool {
+    ::mcap::MessageStream::new(raw)
+        .unwrap()
+        .any(|m| m.unwrap().data.windows(needle.len()).any(|w| w == needle))
+}

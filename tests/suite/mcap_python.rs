@@ -149,6 +149,7 @@ fn python_reads_the_joint_trajectories_of_an_arm_result() {
             .collect(),
         points: (0..n).map(|i| [i as f64, offset, 0.0]).collect(),
         class: Some(format!("class {offset}")),
+        keypoints: None,
     };
     let set = ModeSet {
         problem: "arm".into(),

@@ -1,13 +1,13 @@
 //! The picture of a result as `foxglove.SceneUpdate` entities: the space's bounds, the
 //! obstacles (discs, polygons, balls, rigid shapes), start and goal, and every mode as a
-//! coloured line strip of its 3-D points.
+//! coloured line strip of its 3-D points (and, for arms, one thinner strip per keypoint).
 
 use super::foxglove::{
     Color, LINE_LIST, LINE_LOOP, LINE_STRIP, Line, Pose, SceneEntity, SceneUpdate, Solid, Text,
     Vector3,
 };
 use super::scene_style::{BOUNDS, entity, meta};
-use crate::modes::ModeSet;
+use crate::modes::{ModeRecord, ModeSet};
 use crate::spec::Scene;
 
 const START: Color = Color::rgba(0.1, 0.8, 0.2, 1.0);
@@ -95,11 +95,42 @@ pub fn scene_update(set: &ModeSet) -> SceneUpdate {
             indices: Vec::new(),
         });
         entities.push(e);
+        entities.extend(keypoint_lines(k, mode, size));
     }
     SceneUpdate {
         deletions: Vec::new(),
         entities,
     }
+}
+
+/// One entity per keypoint of mode `k` (arms), `mode_<k>_keypoint_<name>`: a line strip
+/// of the keypoint's path, thinner and lighter than the mode's own line, so that a viewer
+/// shows where the whole arm goes and can hide each keypoint on its own.
+fn keypoint_lines(k: usize, mode: &ModeRecord, size: f64) -> Vec<SceneEntity> {
+    let Some(keypoints) = &mode.keypoints else {
+        return Vec::new();
+    };
+    let Color { r, g, b, .. } = mode_color(k);
+    keypoints
+        .names
+        .iter()
+        .zip(&keypoints.points)
+        .map(|(name, track)| {
+            let mut e = entity(format!("mode_{k}_keypoint_{name}"));
+            e.metadata = vec![meta("mode", k), meta("keypoint", name)];
+            e.lines.push(Line {
+                kind: LINE_STRIP,
+                pose: Pose::default(),
+                thickness: 0.5 * size,
+                scale_invariant: false,
+                points: track.iter().map(|&p| p.into()).collect(),
+                color: Color::rgba(r, g, b, 0.5),
+                colors: Vec::new(),
+                indices: Vec::new(),
+            });
+            e
+        })
+        .collect()
 }
 
 /// The outline of a plane's or a rigid body's bounds.

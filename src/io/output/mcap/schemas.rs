@@ -163,7 +163,15 @@ pub fn mode_schema() -> Value {
                        "description": "State coordinates along the path"},
             "points": {"type": "array", "items": number_array("x, y, z"),
                        "description": "The 3-D point of each state (z = 0 on the plane)"},
-            "class": {"type": ["string", "null"], "description": "Homotopy class label where known"}
+            "class": {"type": ["string", "null"], "description": "Homotopy class label where known"},
+            "keypoints": {"type": "object",
+                          "description": "Arms: the paths of the keypoints (tips and link origins) that tell modes apart",
+                          "properties": {
+                              "names": {"type": "array", "items": {"type": "string"}, "description": "Keypoint (link) names"},
+                              "points": {"type": "array", "items": {"type": "array", "items": number_array("x, y, z")},
+                                         "description": "One polyline per keypoint, one point per state"}
+                          },
+                          "required": ["names", "points"]}
         },
         "required": ["id", "cost", "converged", "iterations", "states", "points"]
     })
