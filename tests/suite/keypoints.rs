@@ -144,3 +144,64 @@ fn in_a_message(raw: &[u8], needle: &[u8]) -> bool {
         .unwrap()
         .any(|m| m.unwrap().data.windows(needle.len()).any(|w| w == needle))
 }
+
+/// The project's dual arm, group `name`.
+fn dual2(name: &str) -> Arm {
+    let dir = common::root().join("robots/dual2");
+    let robot = Arc::new(Robot::from_urdf_file(&dir.join("dual2.urdf")).unwrap());
+    let path = dir.join("dual2.srdf");
+    let srdf = Srdf::parse(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
+    let group = ArmGroup::from_srdf(&robot, &srdf, name).unwrap();
+    Arm::new(robot, group).unwrap()
+}
+
+#[test]
+fn a_group_of_two_chains_has_both_tips_and_the_first_is_its_point() {
+    for group in ["both_arms", "arms"] {
+        let arm = dual2(group);
+        let robot = arm.robot().clone();
+        let tips: Vec<&str> = arm
+            .group()
+            .tips
+            .iter()
+            .map(|&l| robot.links()[l].name.as_str())
+            .collect();
+        assert_eq!(tips, ["l_tool", "r_tool"], "{group}");
+        assert_eq!(
+            arm.joint_names(),
+            ["l_shoulder", "l_elbow", "r_shoulder", "r_elbow"]
+        );
+        assert_eq!(
+            arm.keypoint_names(),
+            [
+                "l_tool",
+                "r_tool",
+                "l_upper_arm",
+                "l_forearm",
+                "r_upper_arm",
+                "r_forearm"
+            ]
+        );
+        // The arm's point (results' `points`) is the first tip: 0.7 m out, 0.3 m left.
+        let p = arm.embed(&vec![0.0; 4]);
+        assert!(
+            (p[0] - 0.7).abs() < 1e-12 && (p[1] - 0.3).abs() < 1e-12,
+            "{p:?}"
+        );
+    }
+}
+
+#[test]
+fn a_path_that_differs_only_in_the_second_arm_is_another_mode() {
+    let arm = dual2("both_arms");
+    let (start, goal) = (vec![0.0, 0.5, 0.0, -0.5], vec![1.0, 0.5, 0.0, -0.5]);
+    // The left arm turns the same way in both; in the second the right arm swings out
+    // by 1.5 rad and back.
+    let still = vec![start.clone(), goal.clone()];
+    let swinging = vec![start.clone(), vec![0.5, 0.5, -1.5, -0.5], goal.clone()];
+    let p = problem(arm.clone(), start.clone(), goal.clone());
+    assert!(!same_mode(&p, &still, &swinging));
+    // By the first tip alone (modes before keypoints) the two are one.
+    let left_only = problem(arm.with_keypoints(&["l_tool"]).unwrap(), start, goal);
+    assert!(same_mode(&left_only, &still, &swinging));
+}
