@@ -53,10 +53,12 @@ pub struct PlannerParams {
     pub max_cost_ratio: Option<f64>,
     /// How paths are compared for equivalence (symmetric Hausdorff by default).
     pub equivalence: Equivalence,
-    /// What the equivalence test measures for rigid bodies: `"position"` (the default)
-    /// compares the body's origin positions along the two paths, `"state"` the states in
-    /// the space's metric (position and weighted rotation). Spaces without positions
-    /// (the surfaces) always use the state metric.
+    /// What the equivalence test measures for rigid bodies and arms: `"position"` (the
+    /// default) compares the body's origin positions along the two paths, or an arm's
+    /// keypoints (see [`keypoints`](Self::keypoints)), each keypoint's two paths within
+    /// ε; `"state"` the states in the space's metric (position and weighted rotation,
+    /// joint angles). Spaces without positions (the surfaces) always use the state
+    /// metric.
     pub mode_distance: ModeDistance,
     /// Wall-clock limit in seconds (none when absent).
     pub time_limit: Option<f64>,
