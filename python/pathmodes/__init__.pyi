@@ -243,6 +243,10 @@ class Mode:
     def points(self) -> npt.NDArray[np.float64]:
         """Shape (n, 3): the states' 3-D points (z = 0 on the plane)."""
     @property
+    def keypoints(self) -> dict[str, npt.NDArray[np.float64]] | None:
+        """Arms: each keypoint's path (the group's tips and link origins that tell its
+        modes apart), link name to shape (n, 3); None for other spaces."""
+    @property
     def label(self) -> str | None:
         """The mode's homotopy class label where it can be computed exactly (the "class"
         of the JSON), else None."""

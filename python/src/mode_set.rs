@@ -6,6 +6,7 @@ use numpy::{IntoPyArray, PyArray2};
 use pathmodes::io::write_atomic;
 use pathmodes::modes::ModeRecord;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use std::path::PathBuf;
 
 /// The modes a run found, cheapest first, and how the run ended.
@@ -201,6 +202,21 @@ impl Mode {
     #[getter]
     fn points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         rows(py, self.record.points.iter().map(|p| p.as_slice()), 3)
+    }
+
+    /// For arms, the paths of the keypoints that tell its modes apart (the group's tips
+    /// and link origins): a dict from link name to a float64 array of shape (n, 3), one
+    /// point per state; None for other spaces. New arrays on each access.
+    #[getter]
+    fn keypoints<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(keypoints) = &self.record.keypoints else {
+            return Ok(None);
+        };
+        let dict = PyDict::new(py);
+        for (name, track) in keypoints.names.iter().zip(&keypoints.points) {
+            dict.set_item(name, rows(py, track.iter().map(|p| p.as_slice()), 3)?)?;
+        }
+        Ok(Some(dict))
     }
 
     /// The mode's homotopy class label where it can be computed exactly, else None.

@@ -29,6 +29,12 @@ def test_arm_world_gives_the_cli_modes(cli_json, tmp_path):
     assert_same_result(json.loads(out.read_text()), expected)
     assert result.joint_names == expected["joint_names"]
     assert len(result.modes) == 2
+    # Each mode's keypoint paths, by link name, as the JSON has them.
+    for mode, record in zip(result.modes, expected["modes"]):
+        keypoints = mode.keypoints
+        assert list(keypoints) == record["keypoints"]["names"]
+        assert all(track.shape == (len(record["states"]), 3) for track in keypoints.values())
+        assert (keypoints["tool"] == mode.points).all()
 
 
 def test_from_moveit_reads_what_the_cli_reads(cli, tmp_path):
