@@ -17,14 +17,14 @@ mod termination;
 pub use crate::distance::{
     Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff,
 };
-pub(crate) use crate::distance::{point_hausdorff, positions};
+pub(crate) use crate::distance::{keypoint_tracks, tracks_hausdorff};
 pub use classes::Classes;
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
 pub use database::{ModeDatabase, Optimized, same_mode};
 pub use deformation::deforms_into;
 pub use estimator::Estimator;
 pub use mode::Mode;
-pub use mode_set::{Estimate, ModeRecord, ModeSet};
+pub use mode_set::{Estimate, ModeKeypoints, ModeRecord, ModeSet};
 pub use path_check::check_recorded_path;
 pub use progress::Progress;
 pub use recorded_path::RecordedPath;

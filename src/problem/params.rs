@@ -68,10 +68,12 @@ pub struct PlannerParams {
     pub max_cost_ratio: Option<f64>,
     /// How paths are compared for equivalence (symmetric Hausdorff by default).
     pub equivalence: Equivalence,
-    /// What the equivalence test measures for rigid bodies: `"position"` (the default)
-    /// compares the body's origin positions along the two paths, `"state"` the states in
-    /// the space's metric (position and weighted rotation). Spaces without positions
-    /// (the surfaces) always use the state metric.
+    /// What the equivalence test measures for rigid bodies and arms: `"position"` (the
+    /// default) compares the body's origin positions along the two paths, or an arm's
+    /// keypoints (see [`keypoints`](Self::keypoints)), each keypoint's two paths within
+    /// ε; `"state"` the states in the space's metric (position and weighted rotation,
+    /// joint angles). Spaces without positions (the surfaces) always use the state
+    /// metric.
     pub mode_distance: ModeDistance,
     /// Wall-clock limit in seconds (none when absent).
     pub time_limit: Option<f64>,
@@ -90,6 +92,11 @@ pub struct PlannerParams {
     /// even an interrupted run returns one) or `"none"` (the first path comes from the
     /// roadmap). See [`SeedPlanner`].
     pub seed_planner: SeedPlanner,
+    /// For arms: the links whose origins tell modes apart, in place of the default
+    /// keypoints (the group's tips and the child link of each of its joints); see
+    /// [`Arm::with_keypoints`](crate::space::Arm::with_keypoints). Not for other spaces.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub keypoints: Option<Vec<String>>,
 }
 
 /// The finest motion-check resolution allowed, as a fraction of the space's extent.
@@ -148,6 +155,7 @@ impl Default for PlannerParams {
             resolution: 0.01,
             perturb_fraction: 0.02,
             seed_planner: SeedPlanner::RrtConnect,
+            keypoints: None,
         }
     }
 }
