@@ -79,8 +79,10 @@ pub struct PlannerParams {
     pub time_limit: Option<f64>,
     /// Cap on estimator iterations (none when absent).
     pub max_iterations: Option<u64>,
-    /// How segments are checked: `"discrete"` (states at `resolution`, bisection order)
-    /// or `"continuous"` (a swept-volume check of the body's motion; `se2`/`se3` only).
+    /// How segments are checked: `"auto"` (the default: exact on the plane, discrete
+    /// elsewhere), `"discrete"` (states at `resolution`, bisection order) or
+    /// `"continuous"` (a swept-volume check of the body's motion for `se2`/`se3`, exact
+    /// segments on the plane).
     pub motion: MotionCheck,
     /// Motion-check resolution, as a fraction of the space's maximum extent.
     pub resolution: f64,
@@ -123,10 +125,15 @@ pub enum ModeDistance {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MotionCheck {
-    /// States along the segment at the resolution, in bisection order.
+    /// The default: exact segment checks where the problem has them in closed form (the
+    /// plane's circles and polygons, see
+    /// [`ExactPlaneMotion`](crate::validity::ExactPlaneMotion)), discrete ones elsewhere.
     #[default]
+    Auto,
+    /// States along the segment at the resolution, in bisection order.
     Discrete,
-    /// The body's swept motion against the world (rigid bodies).
+    /// The body's swept motion against the world (rigid bodies), exact segments on the
+    /// plane.
     Continuous,
 }
 
@@ -151,7 +158,7 @@ impl Default for PlannerParams {
             mode_distance: ModeDistance::Position,
             time_limit: Some(30.0),
             max_iterations: None,
-            motion: MotionCheck::Discrete,
+            motion: MotionCheck::Auto,
             resolution: 0.01,
             perturb_fraction: 0.02,
             seed_planner: SeedPlanner::RrtConnect,

@@ -66,9 +66,9 @@ impl RobotRule {
                 "world.moveit_scene is for se2/se3, not a {kind} space"
             )));
         }
-        if file.planner.motion == MotionCheck::Continuous {
+        if file.planner.motion == MotionCheck::Continuous && kind != "plane" {
             return Err(invalid(format!(
-                "planner.motion = \"continuous\" is for se2/se3; a {kind} space checks motions discretely"
+                "planner.motion = \"continuous\" is for plane, se2 and se3; a {kind} space checks motions discretely"
             )));
         }
         Ok(())

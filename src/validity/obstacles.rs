@@ -96,6 +96,16 @@ impl Polygon {
         p[0] < x0 - margin || p[0] > x1 + margin || p[1] < y0 - margin || p[1] > y1 + margin
     }
 
+    /// Whether the box `[[x0, x1], [y0, y1]]` is farther than `margin` from the polygon's
+    /// bounding box (then nothing in the box touches the polygon).
+    pub(crate) fn clear_of_box(&self, b: [[f64; 2]; 2], margin: f64) -> bool {
+        let [[x0, x1], [y0, y1]] = self.aabb;
+        b[0][1] < x0 - margin
+            || b[0][0] > x1 + margin
+            || b[1][1] < y0 - margin
+            || b[1][0] > y1 + margin
+    }
+
     /// The vertices, counter-clockwise.
     pub fn vertices(&self) -> &[[f64; 2]] {
         &self.vertices
@@ -142,7 +152,7 @@ fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 }
 
-fn segments_intersect(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+pub(crate) fn segments_intersect(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
     let (d1, d2) = (cross(c, d, a), cross(c, d, b));
     let (d3, d4) = (cross(a, b, c), cross(a, b, d));
     (d1 * d2 < 0.0) && (d3 * d4 < 0.0)

@@ -361,8 +361,8 @@ fn cases() -> Vec<Case> {
              &["extent is inf", "bounds are too large"]),
         case("stretch below one", problem(plane("max_failures = 200", "stretch = 0.5")), 3,
              &["planner.stretch"]),
-        case("continuous motion on the plane", problem(plane("max_failures = 200", "motion = \"continuous\"")), 3,
-             &["continuous", "se2/se3"]),
+        case("continuous motion on the torus", problem("name = \"t\"\n[space]\nkind = \"torus\"\n[query]\nstart = [0.0, 0.0]\ngoal = [1.0, 1.0]\n[planner]\nmotion = \"continuous\"\n".into()), 3,
+             &["continuous", "is for plane, se2 and se3", "a torus space checks motions discretely"]),
         // The translation-only space: three coordinates, discrete motion checks.
         case("an r3 goal with a quaternion", problem(r3("[3.5, 2.0, 3.5, 0.0, 0.0, 0.0, 1.0]", "")), 3,
              &["query.goal", "r3", "3"]),

@@ -6,8 +6,10 @@ use super::finish::finish;
 use super::obstacle_worlds::plane_world;
 use super::values::bounds_of;
 use crate::error::Result;
-use crate::problem::Problem;
+use crate::problem::{MotionCheck, Problem};
+use crate::space::StateSpace;
 use crate::spec::{BuildContext, ProblemFile, SpaceKind, SpaceTable};
+use crate::validity::ExactPlaneMotion;
 use serde::{Deserialize, Serialize};
 
 /// `kind = "plane"`.
@@ -51,6 +53,11 @@ impl SpaceKind for Plane {
     fn build(spec: &PlaneSpec, file: ProblemFile, _: &mut BuildContext) -> Result<Problem<Self>> {
         let space = spec.build()?;
         let world = plane_world(&file.obstacles, file.robot.radius)?;
+        if file.planner.motion != MotionCheck::Discrete {
+            let resolution = file.planner.resolution * space.maximum_extent();
+            let exact = ExactPlaneMotion::new(world.clone(), resolution);
+            return Ok(finish(file, space, world)?.with_motion(exact));
+        }
         finish(file, space, world)
     }
 

@@ -66,7 +66,7 @@ impl SpaceKind for R3 {
     fn build(spec: &R3Spec, file: ProblemFile, cx: &mut BuildContext) -> Result<Problem<Self>> {
         if file.planner.motion == MotionCheck::Continuous {
             return Err(invalid(
-                "planner.motion = \"continuous\" is for se2/se3; an r3 space checks motions discretely"
+                "planner.motion = \"continuous\" is for plane, se2 and se3; an r3 space checks motions discretely"
                     .into(),
             ));
         }
