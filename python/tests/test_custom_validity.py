@@ -39,8 +39,13 @@ def custom(is_valid=discs_free, **overrides):
 
 
 @pytest.mark.parametrize("seed", [1, 2])
-def test_python_checker_gives_the_built_in_modes(seed):
-    built_in = pathmodes.load_problem(WORLDS / "plane-two-discs.toml").run(seed=seed)
+def test_python_checker_gives_the_built_in_modes(seed, tmp_path):
+    # A Python checker sees states only, so its segments are sampled; the built-in plane
+    # checks segments exactly by default, so the comparison is with its sampled check.
+    text = (WORLDS / "plane-two-discs.toml").read_text()
+    world = tmp_path / "plane-two-discs.toml"
+    world.write_text(text.replace("[planner]\n", '[planner]\nmotion = "discrete"\n', 1))
+    built_in = pathmodes.load_problem(world).run(seed=seed)
     calls = 0
 
     def counted(state):
