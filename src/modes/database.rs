@@ -84,25 +84,6 @@ fn deformable<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> 
         && deforms_into(problem, &a.path, &b.path, 0.5 * problem.params.epsilon)
 }
 
-/// Whether `candidate` is the class of one of `modes`: within 2Δ of it and deforming into
-/// it without collision.
-fn class_among<S: StateSpace>(
-    problem: &Problem<S>,
-    candidate: &Mode<S>,
-    modes: &[Mode<S>],
-) -> bool {
-    let reach = 2.0 * problem.delta().max(problem.params.epsilon);
-    modes.par_iter().any(|m| {
-        within(problem, candidate, m, reach)
-            && deforms_into(
-                problem,
-                &candidate.path,
-                &m.path,
-                0.5 * problem.params.epsilon,
-            )
-    })
-}
-
 /// Whether two modes are one: closer than ε (positions of rigid bodies under
 /// [`ModeDistance::Position`], states otherwise), by the problem's equivalence.
 pub(crate) fn equivalent<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
@@ -226,7 +207,11 @@ impl<S: StateSpace> ModeDatabase<S> {
     /// be optimized into that mode and merged.
     pub fn has_class_of(&self, problem: &Problem<S>, path: &[S::State]) -> bool {
         let candidate = Mode::new(problem, u64::MAX, path.to_vec(), self.step);
-        class_among(problem, &candidate, &self.modes)
+        let reach = 2.0 * problem.delta().max(problem.params.epsilon);
+        self.modes.par_iter().any(|m| {
+            within(problem, &candidate, m, reach)
+                && deforms_into(problem, path, &m.path, 0.5 * problem.params.epsilon)
+        })
     }
 
     /// Number of modes that have not converged.

@@ -50,7 +50,14 @@ impl<S: StateSpace> Mode<S> {
     /// Whether an iteration that leaves the path at `cost` makes this mode converged
     /// (what [`update`](Self::update) would decide).
     pub(crate) fn would_converge(&self, cost: f64, epsilon_e: f64, n_e: u32) -> bool {
-        (self.anchor_cost - cost).abs() <= epsilon_e && self.stable + 1 >= n_e
+        self.stays_stable(cost, epsilon_e) && self.stable + 1 >= n_e
+    }
+
+    /// Whether an iteration that leaves the path at `cost` continues the run of stable
+    /// iterations: the cost is still within ε_E of where the run began (an optimizer that
+    /// creeps by slightly less than ε_E per iteration is still moving).
+    fn stays_stable(&self, cost: f64, epsilon_e: f64) -> bool {
+        (self.anchor_cost - cost).abs() <= epsilon_e
     }
 
     /// Replace the path after one optimizer iteration and update convergence.
@@ -63,9 +70,7 @@ impl<S: StateSpace> Mode<S> {
         n_e: u32,
     ) {
         let cost = problem.path_cost(&path);
-        // Stable while the cost stays within ε_E of where the stable run began: an
-        // optimizer that creeps by slightly less than ε_E per iteration is still moving.
-        if (self.anchor_cost - cost).abs() <= epsilon_e {
+        if self.stays_stable(cost, epsilon_e) {
             self.stable += 1;
         } else {
             self.stable = 0;

@@ -121,9 +121,10 @@ fn compass<S: StateSpace>(
         let dimension = space.coordinates(&path[i]).len();
         for k in 0..2 * dimension {
             let v = path[i].clone();
-            let mut c = space.coordinates(&v);
+            let base = space.coordinates(&v);
             // A probe step measures how far one unit of this coordinate moves the state.
             let probe = 1e-3 * step;
+            let mut c = base.clone();
             c[k / 2] += probe;
             let Ok(probed) = space.state_from_coordinates(&c) else {
                 continue;
@@ -132,7 +133,7 @@ fn compass<S: StateSpace>(
             if !(scale.is_finite() && scale > 0.0) {
                 continue;
             }
-            let mut c = space.coordinates(&v);
+            let mut c = base;
             let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
             c[k / 2] += sign * step * probe / scale;
             let Ok(moved) = space.state_from_coordinates(&c) else {

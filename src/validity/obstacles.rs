@@ -92,8 +92,7 @@ impl Polygon {
 
     /// Whether `p` is farther than `margin` from the bounding box (then it is free).
     fn far_from(&self, p: [f64; 2], margin: f64) -> bool {
-        let [[x0, x1], [y0, y1]] = self.aabb;
-        p[0] < x0 - margin || p[0] > x1 + margin || p[1] < y0 - margin || p[1] > y1 + margin
+        self.clear_of_box([[p[0], p[0]], [p[1], p[1]]], margin)
     }
 
     /// Whether the box `[[x0, x1], [y0, y1]]` is farther than `margin` from the polygon's

@@ -48,12 +48,12 @@ impl ExactPlaneMotion {
             .circles
             .iter()
             .all(|c| point_segment_distance(c.center, a, b) > c.radius + r);
+        let box_of_segment = [
+            [a[0].min(b[0]), a[0].max(b[0])],
+            [a[1].min(b[1]), a[1].max(b[1])],
+        ];
         circles_clear
             && w.polygons.iter().all(|poly| {
-                let box_of_segment = [
-                    [a[0].min(b[0]), a[0].max(b[0])],
-                    [a[1].min(b[1]), a[1].max(b[1])],
-                ];
                 if poly.clear_of_box(box_of_segment, r) {
                     return true;
                 }
