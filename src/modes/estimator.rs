@@ -194,7 +194,8 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                             cost_ratio: params
                                 .pair_cost_ratio
                                 .max(1.25 * params.max_cost_ratio.unwrap_or(1.0)),
-                            separation: params.epsilon,
+                            // The guards' spacing (see `roadmap::via_pairs`).
+                            separation: problem.delta().max(params.epsilon),
                             max_proposals: per_vertex(params.pair_proposals),
                             max_examined: per_vertex(params.pair_candidates),
                             max_vertices: MAX_PAIR_VERTICES,

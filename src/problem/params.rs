@@ -47,8 +47,7 @@ pub struct PlannerParams {
     /// 1.25 × `max_cost_ratio`, if larger).
     pub pair_cost_ratio: f64,
     /// The pair sweep proposes at most this many paths per roadmap vertex, cheapest
-    /// first. In 3-D rooms, where the pairs of vertices in one wide window are many and
-    /// farther apart than ε, the costlier classes need more (see the measurements in
+    /// first (candidates closer than Δ to one decided before are not counted: see
     /// `docs/recall.md`).
     pub pair_proposals: f64,
     /// The pair sweep examines at most this many candidate pairs per roadmap vertex

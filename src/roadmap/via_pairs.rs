@@ -14,10 +14,16 @@
 //!   `a → g` path (else the pair is the single-via path through `b`, or through `a`);
 //! - the concatenation is a simple path (an out-and-back leg is a detour of a class that
 //!   a shorter proposal already has);
-//! - it is farther than the separation from every pair path accepted before it
-//!   (cheapest first), measured on the vertices, and the caller's `keep` accepts it (the
-//!   estimator leaves out paths that deform into a mode it has), so that one class is
-//!   not proposed through every pair of vertices along it.
+//! - it is farther than the separation from every pair path decided before it
+//!   (cheapest first, accepted or refused), measured on the vertices, and the caller's
+//!   `keep` accepts it (the estimator leaves out paths that deform into a mode it has),
+//!   so that one class is neither proposed nor examined through every pair of vertices
+//!   along it. The estimator separates by the roadmap's visibility radius Δ: on a sparse
+//!   roadmap, vertex sequences whose every vertex lies within Δ of the other's run down
+//!   one corridor of guards, and a refused candidate's neighbours are refused too; with
+//!   the separation at ε (finer than the guards' spacing) the refusals of the cheap classes
+//!   used the whole examination budget before the costly ones were reached (see
+//!   `docs/recall.md`).
 
 use petgraph::graph::{NodeIndex, UnGraph};
 use rayon::prelude::*;
@@ -98,8 +104,9 @@ fn walk(tree: &Tree, to: usize) -> Vec<usize> {
 pub struct PairLimits {
     /// Candidates cost at most this many times the shortest roadmap path.
     pub cost_ratio: f64,
-    /// A candidate whose vertices are all within this distance of an earlier proposal's
-    /// vertices, and the other way round, is left out.
+    /// A candidate whose vertices are all within this distance of an earlier decided
+    /// candidate's vertices (accepted or refused by `keep`), and the other way round, is
+    /// left out.
     pub separation: f64,
     /// At most this many proposals.
     pub max_proposals: usize,
@@ -112,7 +119,9 @@ pub struct PairLimits {
 
 /// The vertex sequences of the pair proposals on `graph`, cheapest first. `distance` is
 /// the space's metric between two vertices; `keep` is asked about each candidate that
-/// passed the other tests (at most `limits.max_examined` of them), in order.
+/// passed the other tests (at most `limits.max_examined` of them), in order, and the
+/// candidates it refuses are left out like those it accepts: a later candidate within
+/// the separation of either is not asked about.
 pub fn pair_sequences<N: Sync>(
     graph: &UnGraph<N, f64>,
     start: usize,
@@ -156,7 +165,9 @@ pub fn pair_sequences<N: Sync>(
         })
         .collect();
     candidates.par_sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
-    let mut accepted: Vec<Vec<usize>> = Vec::new();
+    // Indices into `decided` of the candidates `keep` accepted.
+    let mut accepted: Vec<usize> = Vec::new();
+    let mut decided: Vec<Vec<usize>> = Vec::new();
     let mut seen = std::collections::HashSet::new();
     let mut on_path = vec![false; n];
     let mut examined = 0;
@@ -179,7 +190,9 @@ pub fn pair_sequences<N: Sync>(
         if !simple || !seen.insert(seq.clone()) {
             continue;
         }
-        let separated = accepted
+        // Accepted and refused candidates alike mark their corridor as decided: asking
+        // `keep` about its neighbours again would spend the budget on one class.
+        let separated = decided
             .iter()
             .all(|other| !within(&seq, other, limits.separation, &distance));
         if separated {
@@ -188,11 +201,15 @@ pub fn pair_sequences<N: Sync>(
             }
             examined += 1;
             if keep(&seq) {
-                accepted.push(seq);
+                accepted.push(decided.len());
             }
+            decided.push(seq);
         }
     }
     accepted
+        .into_iter()
+        .map(|i| std::mem::take(&mut decided[i]))
+        .collect()
 }
 
 /// Whether every vertex of `a` is within `r` of a vertex of `b` and the other way round.
@@ -274,5 +291,22 @@ mod tests {
         assert_eq!(pair_sequences(&g, s, t, wide, d, |_| true).len(), 1);
         // What the caller refuses is not proposed.
         assert!(pair_sequences(&g, s, t, limits, d, |_| false).is_empty());
+        // A refusal decides its neighbourhood: with a separation as large as the graph,
+        // the caller is asked once, however many candidates there are.
+        let mut asked = 0;
+        let refuse = |_: &[usize]| {
+            asked += 1;
+            false
+        };
+        assert!(pair_sequences(&g, s, t, wide, d, refuse).is_empty());
+        assert_eq!(asked, 1);
+        // With a fine separation it is asked about many.
+        let mut asked = 0;
+        let refuse = |_: &[usize]| {
+            asked += 1;
+            false
+        };
+        pair_sequences(&g, s, t, limits, d, refuse);
+        assert!(asked > 1, "{asked}");
     }
 }
