@@ -24,11 +24,11 @@ fn bench_hausdorff(c: &mut Criterion) {
         let problem = common::world(name);
         with_problem!(&problem, p => {
             let modes = Estimator::new(p).run().modes;
-            let step = p.params.epsilon / 5.0;
+            let step = p.epsilon() / 5.0;
             let a = densify(&p.space, &modes[0].path, step);
             let b = densify(&p.space, &modes[1].path, step);
             // Two different modes: the cutoff ε stops early; without it, the full distance.
-            for (label, cutoff) in [("cutoff_eps", p.params.epsilon), ("full", f64::INFINITY)] {
+            for (label, cutoff) in [("cutoff_eps", p.epsilon()), ("full", f64::INFINITY)] {
                 group.bench_function(BenchmarkId::new(label, name), |bench| {
                     bench.iter(|| hausdorff(&p.space, black_box(&a), &b, Equivalence::Symmetric, cutoff))
                 });

@@ -43,8 +43,12 @@ pub use stages::RoadmapTrial;
 /// };
 /// let set = loaded.problem.run(&options).unwrap();
 /// assert_eq!(set.seed, 7);
-/// // The result records the parameters it ran with, not the file's.
-/// assert_eq!(set.scene.unwrap().params.seed, 7);
+/// // The result records the parameters it ran with, not the file's, with ε resolved
+/// // (2 % of the plane's diagonal) and ε_E relative (0.1 % of a mode's cost).
+/// let recorded = set.scene.unwrap().params;
+/// assert_eq!(recorded.seed, 7);
+/// assert!((recorded.epsilon.unwrap() - 0.02 * 200f64.sqrt()).abs() < 1e-12);
+/// assert_eq!((recorded.epsilon_e, recorded.epsilon_e_fraction), (None, Some(1e-3)));
 /// assert!(set.modes.iter().all(|m| m.class.is_some()));
 /// ```
 #[derive(Default)]
@@ -66,17 +70,18 @@ impl AnyProblem {
     pub fn run(&self, options: &RunOptions) -> Result<ModeSet> {
         let params = options.params.as_ref().unwrap_or(self.params());
         params.validate()?;
-        let mut set = crate::with_problem!(self, p => {
+        // The result records ε and ε_E as resolved on this space (ε absolute).
+        let (mut set, resolved) = crate::with_problem!(self, p => {
             if p.params == *params {
-                estimate(p, options)
+                (estimate(p, options), p.resolved_params())
             } else {
                 let mut p = p.clone();
                 p.params = params.clone();
-                estimate(&p, options)
+                (estimate(&p, options), p.resolved_params())
             }
         });
         set.scene = options.scene.clone().map(|mut scene| {
-            scene.params = params.clone();
+            scene.params = resolved;
             scene
         });
         set.joint_names = self.joint_names();

@@ -242,10 +242,11 @@ impl Problem {
         with_problem!(&self.inner, p => p.space.coordinates(&p.goal)).into_pyarray(py)
     }
 
-    /// The planner parameters (the [planner] table with its defaults filled in).
+    /// The planner parameters (the [planner] table with its defaults filled in, ε and
+    /// ε_E resolved on the problem's space as results record them).
     #[getter]
     fn planner<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let text = serde_json::to_string(self.inner.params())
+        let text = serde_json::to_string(&self.inner.resolved_params())
             .map_err(|e| value_error(format!("planner: {e}")))?;
         py.import("json")?.call_method1("loads", (text,))
     }

@@ -286,25 +286,23 @@ fn process<S: StateSpace>(
     let by_state =
         problem.params.mode_distance == ModeDistance::State || mode.dense_keypoints.is_none();
     for other in converged {
-        if mode.cost < other.cost - problem.params.epsilon_e {
+        if mode.cost < other.cost - problem.epsilon_e(other.cost) {
             continue; // a better representative: optimize it and let the merge decide
         }
         let close = (by_state
-            && frechet_upper_bound(&problem.space, &mode.dense, &other.dense)
-                < problem.params.epsilon)
+            && frechet_upper_bound(&problem.space, &mode.dense, &other.dense) < problem.epsilon())
             || equivalent(problem, &mode, other);
         if close {
             return Outcome::Joined(other.id);
         }
     }
-    let (eps_e, n_e) = (problem.params.epsilon_e, problem.params.n_e);
     while !mode.converged && mode.iterations < options.max_iterations {
         let next = optimizer.iterate(
             problem,
             &mode.path,
             iteration_seed(seed, id, mode.iterations),
         );
-        mode.update(problem, next, step, eps_e, n_e);
+        mode.update(problem, next, step);
     }
     Outcome::Optimized(mode)
 }

@@ -49,10 +49,9 @@ fn next_path<S: StateSpace>(
 ) -> Path<S> {
     let seed = iteration_seed(problem.params.seed, mode.id, mode.iterations);
     let next = optimizer.iterate(problem, &mode.path, seed);
-    let (eps_e, n_e) = (problem.params.epsilon_e, problem.params.n_e);
     let cost = problem.path_cost(&next);
     if problem.params.taut_check
-        && mode.would_converge(cost, eps_e, n_e)
+        && mode.would_converge(problem, cost)
         && let Some(polished) = optimizer.polish(problem, &next)
         && problem.path_cost(&polished) < cost
     {
@@ -63,7 +62,7 @@ fn next_path<S: StateSpace>(
 
 /// The spacing of the densified paths that equivalence tests compare: ε / 5.
 pub(crate) fn comparison_step<S: StateSpace>(problem: &Problem<S>) -> f64 {
-    problem.params.epsilon / 5.0
+    problem.epsilon() / 5.0
 }
 
 /// Whether two modes are within `r` of each other (by the measure of [`equivalent`]).
@@ -80,14 +79,15 @@ fn within<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>, r: f64)
 /// Whether two converged modes are one class though farther apart than ε: within Δ of
 /// each other, and one deforms into the other without collision ([`deforms_into`]).
 fn deformable<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
-    within(problem, a, b, problem.delta().max(problem.params.epsilon))
-        && deforms_into(problem, &a.path, &b.path, 0.5 * problem.params.epsilon)
+    let epsilon = problem.epsilon();
+    within(problem, a, b, problem.delta().max(epsilon))
+        && deforms_into(problem, &a.path, &b.path, 0.5 * epsilon)
 }
 
 /// Whether two modes are one: closer than ε (positions of rigid bodies under
 /// [`ModeDistance::Position`], states otherwise), by the problem's equivalence.
 pub(crate) fn equivalent<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
-    within(problem, a, b, problem.params.epsilon)
+    within(problem, a, b, problem.epsilon())
 }
 
 /// Whether two paths of `problem` are one mode by the database's own test: closer than
@@ -189,9 +189,8 @@ impl<S: StateSpace> ModeDatabase<S> {
         }
         let i = open[rng.random_range(0..open.len())];
         let next = next_path(problem, optimizer, &self.modes[i]);
-        let (p, eps_e, n_e) = (problem, problem.params.epsilon_e, problem.params.n_e);
         let (id, was) = (self.modes[i].id, self.modes[i].converged);
-        self.modes[i].update(p, next, self.step, eps_e, n_e);
+        self.modes[i].update(problem, next, self.step);
         let converged_now = self.modes[i].converged && !was;
         if let Some(j) = self.equivalent_to(problem, &self.modes[i], Some(i)) {
             self.merge_pair(i, j);
@@ -207,10 +206,11 @@ impl<S: StateSpace> ModeDatabase<S> {
     /// be optimized into that mode and merged.
     pub fn has_class_of(&self, problem: &Problem<S>, path: &[S::State]) -> bool {
         let candidate = Mode::new(problem, u64::MAX, path.to_vec(), self.step);
-        let reach = 2.0 * problem.delta().max(problem.params.epsilon);
+        let epsilon = problem.epsilon();
+        let reach = 2.0 * problem.delta().max(epsilon);
         self.modes.par_iter().any(|m| {
             within(problem, &candidate, m, reach)
-                && deforms_into(problem, path, &m.path, 0.5 * problem.params.epsilon)
+                && deforms_into(problem, path, &m.path, 0.5 * epsilon)
         })
     }
 
@@ -289,14 +289,13 @@ impl<S: StateSpace> ModeDatabase<S> {
     /// Store the paths of [`optimize_open`](Self::optimize_open), then merge each updated
     /// mode, in order, with an equivalent one if any (the cheaper stays).
     pub fn apply_optimized(&mut self, problem: &Problem<S>, optimized: Vec<Optimized<S>>) {
-        let (eps_e, n_e) = (problem.params.epsilon_e, problem.params.n_e);
         let step = self.step;
         let mut ids = Vec::with_capacity(optimized.len());
         let mut newly_converged = Vec::new();
         for Optimized { id, path } in optimized {
             if let Some(mode) = self.modes.iter_mut().find(|m| m.id == id) {
                 let was = mode.converged;
-                mode.update(problem, path, step, eps_e, n_e);
+                mode.update(problem, path, step);
                 ids.push(id);
                 if mode.converged && !was {
                     newly_converged.push(id);

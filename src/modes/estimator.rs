@@ -194,7 +194,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                             cost_ratio: params
                                 .pair_cost_ratio
                                 .max(1.25 * params.max_cost_ratio.unwrap_or(1.0)),
-                            separation: params.epsilon,
+                            separation: problem.epsilon(),
                             max_proposals: per_vertex(params.pair_proposals),
                             max_examined: per_vertex(params.pair_candidates),
                             max_vertices: MAX_PAIR_VERTICES,

@@ -15,7 +15,8 @@ pub struct Mode<S: StateSpace> {
     pub cost: f64,
     /// Optimizer iterations applied so far.
     pub iterations: u64,
-    /// Consecutive iterations whose cost change was at most ε_E.
+    /// Consecutive iterations whose cost change was at most ε_E (of the cost where the
+    /// run began, when ε_E is relative).
     pub stable: u32,
     /// Whether `stable` has reached N_E.
     pub converged: bool,
@@ -49,35 +50,30 @@ impl<S: StateSpace> Mode<S> {
 
     /// Whether an iteration that leaves the path at `cost` makes this mode converged
     /// (what [`update`](Self::update) would decide).
-    pub(crate) fn would_converge(&self, cost: f64, epsilon_e: f64, n_e: u32) -> bool {
-        self.stays_stable(cost, epsilon_e) && self.stable + 1 >= n_e
+    pub(crate) fn would_converge(&self, problem: &Problem<S>, cost: f64) -> bool {
+        self.stays_stable(problem, cost) && self.stable + 1 >= problem.params.n_e
     }
 
     /// Whether an iteration that leaves the path at `cost` continues the run of stable
     /// iterations: the cost is still within ε_E of where the run began (an optimizer that
-    /// creeps by slightly less than ε_E per iteration is still moving).
-    fn stays_stable(&self, cost: f64, epsilon_e: f64) -> bool {
-        (self.anchor_cost - cost).abs() <= epsilon_e
+    /// creeps by slightly less than ε_E per iteration is still moving). A relative ε_E
+    /// is taken of the cost where the run began, so that the run's bound does not move
+    /// with the cost it bounds.
+    fn stays_stable(&self, problem: &Problem<S>, cost: f64) -> bool {
+        (self.anchor_cost - cost).abs() <= problem.epsilon_e(self.anchor_cost)
     }
 
     /// Replace the path after one optimizer iteration and update convergence.
-    pub(crate) fn update(
-        &mut self,
-        problem: &Problem<S>,
-        path: Path<S>,
-        step: f64,
-        epsilon_e: f64,
-        n_e: u32,
-    ) {
+    pub(crate) fn update(&mut self, problem: &Problem<S>, path: Path<S>, step: f64) {
         let cost = problem.path_cost(&path);
-        if self.stays_stable(cost, epsilon_e) {
+        if self.stays_stable(problem, cost) {
             self.stable += 1;
         } else {
             self.stable = 0;
             self.anchor_cost = cost;
         }
         self.iterations += 1;
-        self.converged = self.stable >= n_e;
+        self.converged = self.stable >= problem.params.n_e;
         if path != self.path {
             self.dense = densify(&problem.space, &path, step);
             self.dense_keypoints = keypoint_tracks(&problem.space, &self.dense);

@@ -105,7 +105,7 @@ impl Simplifier {
             problem,
             rng: PlannerRng::seed_from_u64(seed),
             extent: problem.space.maximum_extent(),
-            max_deviation: self.max_deviation * problem.params.epsilon,
+            max_deviation: self.max_deviation * problem.epsilon(),
             max_vertices: self.max_vertices,
         };
         self.passes.run(&mut cx, path);
@@ -136,7 +136,7 @@ impl<S: StateSpace> PathOptimizer<S> for Simplifier {
 
     /// [`tauten`](super::tauten) with the simplifier's deviation bound and vertex cap.
     fn polish(&self, problem: &Problem<S>, path: &[S::State]) -> Option<Path<S>> {
-        let max_deviation = self.max_deviation * problem.params.epsilon;
+        let max_deviation = self.max_deviation * problem.epsilon();
         Some(super::tauten(
             problem,
             path,

@@ -12,8 +12,11 @@ use serde::{Deserialize, Serialize};
 /// use pathmodes::problem::PlannerParams;
 /// let p = PlannerParams::default();
 /// assert_eq!(p.max_failures, 5000);
-/// assert_eq!(p.epsilon, 0.3);
+/// // ε and ε_E come from the space unless given (see `Problem::epsilon`).
+/// assert_eq!(p.epsilon, None);
 /// assert!(p.validate().is_ok());
+/// let both = PlannerParams { epsilon: Some(0.3), epsilon_fraction: Some(0.02), ..p };
+/// assert!(both.validate().is_err());
 /// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -28,10 +31,38 @@ pub struct PlannerParams {
     pub max_failures: u64,
     /// Stretch factor t of the roadmap's quality rule; 0 turns the rule off.
     pub stretch: f64,
-    /// ε: two paths whose Hausdorff distance is below this are the same mode.
-    pub epsilon: f64,
-    /// ε_E: a cost change at most this large counts as "no change".
-    pub epsilon_e: f64,
+    /// ε: two paths whose Hausdorff distance is below this are the same mode, in the
+    /// units of the mode distance (see [`mode_distance`](Self::mode_distance)). Absolute
+    /// when given; when absent (the default), `epsilon_fraction` × the extent of what the
+    /// mode distance measures, or the space's own default (see
+    /// [`Problem::epsilon`](crate::problem::Problem::epsilon)). Results carry the
+    /// resolved value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epsilon: Option<f64>,
+    /// ε as a fraction of the extent of what the mode distance measures (the diagonal of
+    /// a rigid body's position bounds, the diameter of an arm's keypoints' reach, the
+    /// space's maximum extent under the state metric); the space's default when absent
+    /// ([`StateSpace::default_tolerances`]: [`DEFAULT_EPSILON_FRACTION`], arms
+    /// [`ARM_EPSILON_FRACTION`], the paper's absolute ε = 0.3 on its surfaces). Not
+    /// together with `epsilon`.
+    ///
+    /// [`StateSpace::default_tolerances`]: crate::space::StateSpace::default_tolerances
+    /// [`DEFAULT_EPSILON_FRACTION`]: crate::space::DEFAULT_EPSILON_FRACTION
+    /// [`ARM_EPSILON_FRACTION`]: crate::space::ARM_EPSILON_FRACTION
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epsilon_fraction: Option<f64>,
+    /// ε_E: a cost change at most this large counts as "no change". Absolute when given;
+    /// when absent (the default), `epsilon_e_fraction` × the mode's cost, or the space's
+    /// own default (see [`Problem::epsilon_e`](crate::problem::Problem::epsilon_e)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epsilon_e: Option<f64>,
+    /// ε_E as a fraction of the mode's cost (where its current run of stable iterations
+    /// began); the space's default when absent ([`DEFAULT_EPSILON_E_FRACTION`], the
+    /// paper's absolute ε_E = 0.01 on its surfaces). Not together with `epsilon_e`.
+    ///
+    /// [`DEFAULT_EPSILON_E_FRACTION`]: crate::space::DEFAULT_EPSILON_E_FRACTION
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epsilon_e_fraction: Option<f64>,
     /// N_E: a mode has converged after this many consecutive iterations without change.
     pub n_e: u32,
     /// When the roadmap has converged, propose the path through every roadmap vertex once
@@ -144,8 +175,10 @@ impl Default for PlannerParams {
             delta_fraction: 0.1,
             max_failures: 5000,
             stretch: 0.0,
-            epsilon: 0.3,
-            epsilon_e: 0.01,
+            epsilon: None,
+            epsilon_fraction: None,
+            epsilon_e: None,
+            epsilon_e_fraction: None,
             n_e: 10,
             final_sweep: true,
             pair_sweep: true,
@@ -170,10 +203,34 @@ impl Default for PlannerParams {
 impl PlannerParams {
     /// Check that every number makes sense.
     pub fn validate(&self) -> Result<()> {
+        // A tolerance is given once: as an absolute value or as a fraction.
+        for (absolute, fraction, a, f) in [
+            (
+                "epsilon",
+                "epsilon_fraction",
+                self.epsilon,
+                self.epsilon_fraction,
+            ),
+            (
+                "epsilon_e",
+                "epsilon_e_fraction",
+                self.epsilon_e,
+                self.epsilon_e_fraction,
+            ),
+        ] {
+            if a.is_some() && f.is_some() {
+                return Err(Error::InvalidProblem {
+                    message: format!(
+                        "planner.{absolute} and planner.{fraction} are both given: give one (an absolute value or a fraction)"
+                    ),
+                });
+            }
+        }
         let positive = [
-            ("delta_fraction", self.delta_fraction),
+            ("delta_fraction", Some(self.delta_fraction)),
             ("epsilon", self.epsilon),
-            ("resolution", self.resolution),
+            ("epsilon_fraction", self.epsilon_fraction),
+            ("resolution", Some(self.resolution)),
         ];
         if !(self.pair_cost_ratio.is_finite() && self.pair_cost_ratio >= 1.0) {
             return Err(Error::InvalidProblem {
@@ -184,6 +241,7 @@ impl PlannerParams {
             });
         }
         for (name, v) in positive {
+            let Some(v) = v else { continue };
             if !(v.is_finite() && v > 0.0) {
                 return Err(Error::InvalidProblem {
                     message: format!("planner.{name} must be a positive finite number, got {v}"),
@@ -191,13 +249,15 @@ impl PlannerParams {
             }
         }
         let non_negative = [
-            ("stretch", self.stretch),
-            ("pair_proposals", self.pair_proposals),
-            ("pair_candidates", self.pair_candidates),
+            ("stretch", Some(self.stretch)),
+            ("pair_proposals", Some(self.pair_proposals)),
+            ("pair_candidates", Some(self.pair_candidates)),
             ("epsilon_e", self.epsilon_e),
-            ("perturb_fraction", self.perturb_fraction),
+            ("epsilon_e_fraction", self.epsilon_e_fraction),
+            ("perturb_fraction", Some(self.perturb_fraction)),
         ];
         for (name, v) in non_negative {
+            let Some(v) = v else { continue };
             if !(v.is_finite() && v >= 0.0) {
                 return Err(Error::InvalidProblem {
                     message: format!("planner.{name} must be a finite number ≥ 0, got {v}"),

@@ -1,9 +1,9 @@
 //! [`Arm`]: the joint space of a planning group of a URDF robot.
 
 use crate::error::{Error, Result};
-use crate::robot::{ArmGroup, JointKind, Robot, forward_kinematics_into};
+use crate::robot::{ArmGroup, JointKind, Robot, forward_kinematics, forward_kinematics_into};
 use crate::space::se2::{check_coordinates, wrap_pi};
-use crate::space::{Measure, PlannerRng, StateSpace};
+use crate::space::{ARM_EPSILON_FRACTION, Measure, PlannerRng, StateSpace, Tolerance, Tolerances};
 use nalgebra::Isometry3;
 use rand::RngExt;
 use std::cell::RefCell;
@@ -62,6 +62,9 @@ pub struct Arm {
     template: Vec<f64>,
     /// The links whose origins are the keypoints, in order.
     keypoint_links: Vec<usize>,
+    /// The diameter of the keypoints' reach ([`keypoint_reach`]), kept up to date by
+    /// the builders: ε scales with it, and the database asks for ε at every comparison.
+    keypoint_extent: f64,
 }
 
 thread_local! {
@@ -102,7 +105,7 @@ impl Arm {
         let weights = vec![1.0; variables.len()];
         let template = robot.neutral_configuration();
         let keypoint_links = default_keypoints(&robot, &group);
-        Ok(Arm {
+        let mut arm = Arm {
             robot,
             group,
             variables,
@@ -111,7 +114,10 @@ impl Arm {
             weights,
             template,
             keypoint_links,
-        })
+            keypoint_extent: 0.0,
+        };
+        arm.keypoint_extent = keypoint_reach(&arm);
+        Ok(arm)
     }
 
     /// Tell modes apart by the origins of the links called `links` (in this order) in
@@ -139,6 +145,7 @@ impl Arm {
             }
         }
         self.keypoint_links = chosen;
+        self.keypoint_extent = keypoint_reach(&self);
         Ok(self)
     }
 
@@ -147,6 +154,8 @@ impl Arm {
     pub fn with_template(mut self, configuration: Vec<f64>) -> Result<Arm> {
         self.robot.check_configuration(&configuration)?;
         self.template = configuration;
+        // The joints outside the group place the group's first joints.
+        self.keypoint_extent = keypoint_reach(&self);
         Ok(self)
     }
 
@@ -165,6 +174,44 @@ impl Arm {
         }
         self.weights = weights;
         Ok(self)
+    }
+
+    /// The diameter of the region the keypoints can reach, in metres: what ε is a
+    /// fraction of under `mode_distance = "position"`. Each keypoint moves about its
+    /// *pivot*, the origin of the first group joint on its way from the root (fixed
+    /// while the group moves; placed by the template), and stays within its *reach* of
+    /// it: the sum of the origin offsets of the joints between the pivot and the
+    /// keypoint, plus the travel of the prismatic ones. The diameter is the largest
+    /// `|pivotᵢ − pivotⱼ| + reachᵢ + reachⱼ` over pairs of keypoints (`2 × reach` for
+    /// one chain): a bound that holds at every configuration, computed once.
+    ///
+    /// ```
+    /// use pathmodes::prelude::*;
+    /// use pathmodes::robot::{ArmGroup, Robot};
+    /// use pathmodes::space::Arm;
+    /// use std::sync::Arc;
+    /// // Two links of 0.5 m: the tip reaches 1 m from the shoulder, 2 m across; the
+    /// // shoulder's own 0.3 m above the base does not move.
+    /// let urdf = r#"<robot name="r">
+    ///   <link name="base"/><link name="upper"/><link name="fore"/><link name="tip"/>
+    ///   <joint name="shoulder" type="continuous"><parent link="base"/><child link="upper"/>
+    ///     <origin xyz="0 0 0.3"/><axis xyz="0 0 1"/></joint>
+    ///   <joint name="elbow" type="continuous"><parent link="upper"/><child link="fore"/>
+    ///     <origin xyz="0.5 0 0"/><axis xyz="0 0 1"/></joint>
+    ///   <joint name="wrist" type="fixed"><parent link="fore"/><child link="tip"/>
+    ///     <origin xyz="0.5 0 0"/></joint>
+    /// </robot>"#;
+    /// let robot = Arc::new(Robot::from_urdf_str(urdf, std::path::Path::new(".")).unwrap());
+    /// let group = ArmGroup::from_joint_names(&robot, &["shoulder", "elbow"]).unwrap();
+    /// let arm = Arm::new(robot, group).unwrap();
+    /// // The default keypoints end at the forearm's origin (the elbow), 0.5 m out.
+    /// assert_eq!(arm.keypoint_names(), ["fore", "upper"]);
+    /// assert!((arm.keypoint_extent() - 1.0).abs() < 1e-12);
+    /// let arm = arm.with_keypoints(&["fore", "tip"]).unwrap();
+    /// assert!((arm.keypoint_extent() - 2.0).abs() < 1e-12);
+    /// ```
+    pub fn keypoint_extent(&self) -> f64 {
+        self.keypoint_extent
     }
 
     /// The robot.
@@ -358,6 +405,20 @@ impl StateSpace for Arm {
         })
     }
 
+    /// ε: [`ARM_EPSILON_FRACTION`] of the mode extent (the keypoints' reach under the
+    /// position distance); ε_E the default share of the cost.
+    fn default_tolerances(&self) -> Tolerances {
+        Tolerances {
+            epsilon: Tolerance::Fraction(ARM_EPSILON_FRACTION),
+            ..Tolerances::default()
+        }
+    }
+
+    /// The diameter of the keypoints' reach: see [`Arm::keypoint_extent`].
+    fn keypoint_extent(&self) -> Option<f64> {
+        Some(self.keypoint_extent)
+    }
+
     /// The keypoint links' names.
     fn keypoint_names(&self) -> Vec<String> {
         self.keypoint_links
@@ -392,6 +453,55 @@ impl Measure for Arm {
     }
 }
 
+/// The diameter of the region `arm`'s keypoints can reach (see [`Arm::keypoint_extent`]).
+fn keypoint_reach(arm: &Arm) -> f64 {
+    let robot = &*arm.robot;
+    let poses = forward_kinematics(robot, &arm.template);
+    let in_group = |j: usize| arm.group.joints.contains(&j);
+    // Each keypoint's pivot (a world point) and reach.
+    let spheres: Vec<([f64; 3], f64)> = arm
+        .keypoint_links
+        .iter()
+        .map(|&link| {
+            // Walk to the root, summing the offsets below the highest group joint seen.
+            let (mut sum, mut reach) = (0.0, 0.0);
+            let p = poses[link].translation.vector;
+            let mut pivot = [p.x, p.y, p.z];
+            let mut at = link;
+            while let Some(j) = robot.links()[at].parent_joint {
+                let joint = &robot.joints()[j];
+                if in_group(j) {
+                    // Offsets above this joint do not move with it.
+                    reach = sum + travel(joint);
+                    let origin = nalgebra::Point3::from(joint.origin.translation.vector);
+                    let o = poses[joint.parent] * origin;
+                    pivot = [o.x, o.y, o.z];
+                }
+                sum += joint.origin.translation.vector.norm() + travel(joint);
+                at = joint.parent;
+            }
+            (pivot, reach)
+        })
+        .collect();
+    let mut diameter: f64 = 0.0;
+    for (a, ra) in &spheres {
+        for (b, rb) in &spheres {
+            let d = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+            diameter = diameter.max(d + ra + rb);
+        }
+    }
+    diameter
+}
+
+/// How far a prismatic joint can move its child from the joint's origin (0 for the
+/// other kinds).
+fn travel(joint: &crate::robot::Joint) -> f64 {
+    match (joint.kind, joint.limits) {
+        (JointKind::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+        _ => 0.0,
+    }
+}
+
 /// The default keypoints of `group`: its tips (the arm's point first), then the child link
 /// of each of its joints, each link once. A link's origin is where the joint that moves
 /// it sits, so these trace the whole arm: shoulder, elbow, wrist and hand(s).
@@ -407,4 +517,74 @@ fn default_keypoints(robot: &Robot, group: &ArmGroup) -> Vec<usize> {
         }
     }
     links
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A base, a prismatic lift (travel 0.4 m, 0.2 m up) and a 0.5 m link on a revolute
+    /// joint; a second, fixed branch 3 m away.
+    const URDF: &str = r#"<robot name="r">
+      <link name="base"/><link name="carriage"/><link name="arm"/><link name="tip"/>
+      <link name="post"/>
+      <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/>
+        <origin xyz="0 0 0.2"/><axis xyz="0 0 1"/><limit lower="0" upper="0.4" effort="1" velocity="1"/></joint>
+      <joint name="turn" type="continuous"><parent link="carriage"/><child link="arm"/>
+        <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/></joint>
+      <joint name="end" type="fixed"><parent link="arm"/><child link="tip"/>
+        <origin xyz="0.5 0 0"/></joint>
+      <joint name="mount" type="fixed"><parent link="base"/><child link="post"/>
+        <origin xyz="3 0 0"/></joint>
+    </robot>"#;
+
+    fn arm() -> Arm {
+        let robot = Arc::new(Robot::from_urdf_str(URDF, std::path::Path::new(".")).unwrap());
+        let group = ArmGroup::from_joint_names(&robot, &["lift", "turn"]).unwrap();
+        Arm::new(robot, group).unwrap()
+    }
+
+    /// The tip reaches 0.4 (travel) + 0.1 + 0.5 from the lift's origin: 2 m across;
+    /// the lift's own offset below it does not move. (The default keypoints, the
+    /// carriage and the arm link, reach 0.4 + 0.1.)
+    #[test]
+    fn the_reach_counts_offsets_and_travel_below_the_first_group_joint() {
+        assert!((arm().keypoint_extent() - 1.0).abs() < 1e-12);
+        let arm = arm().with_keypoints(&["tip"]).unwrap();
+        assert!(
+            (arm.keypoint_extent() - 2.0).abs() < 1e-12,
+            "{}",
+            arm.keypoint_extent()
+        );
+        // Every configuration's keypoints lie within the bound.
+        let mut rng = <PlannerRng as rand::SeedableRng>::seed_from_u64(3);
+        let (mut points, mut widest) = (Vec::new(), 0.0f64);
+        for _ in 0..200 {
+            arm.keypoints(&arm.sample_uniform(&mut rng), &mut points);
+        }
+        for p in &points {
+            for q in &points {
+                let d =
+                    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
+                widest = widest.max(d);
+            }
+        }
+        // A bound, not the exact diameter: the offsets need not line up (here 1.08 m).
+        assert!(widest <= arm.keypoint_extent() + 1e-12, "{widest}");
+        assert!(widest > 1.0, "{widest}");
+    }
+
+    /// Other keypoints change the extent: a fixed post 3 m from the lift's axis.
+    #[test]
+    fn chosen_keypoints_set_the_extent() {
+        let arm = arm().with_keypoints(&["tip", "post"]).unwrap();
+        // From the post (3, 0, 0) to the far side of the tip's sphere round the lift's
+        // origin (0, 0, 0.2), of radius 1.
+        let expected = (9.0f64 + 0.04).sqrt() + 1.0;
+        assert!(
+            (arm.keypoint_extent() - expected).abs() < 1e-12,
+            "{}",
+            arm.keypoint_extent()
+        );
+    }
 }

@@ -7,6 +7,7 @@ mod se2;
 mod se3;
 mod state_space;
 pub mod surface;
+mod tolerance;
 
 pub mod sanity;
 
@@ -18,3 +19,7 @@ pub use se2::{Se2, Se2State};
 pub use se3::{Se3, Se3State};
 pub use state_space::{PlannerRng, StateSpace};
 pub use surface::{Klein, Mobius, Plane, Point2, Sphere, SpherePoint, Torus};
+pub use tolerance::{
+    ARM_EPSILON_FRACTION, DEFAULT_EPSILON_E_FRACTION, DEFAULT_EPSILON_FRACTION, PAPER_EPSILON,
+    PAPER_EPSILON_E, Tolerance, Tolerances,
+};

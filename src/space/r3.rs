@@ -106,6 +106,11 @@ impl StateSpace for R3 {
         Some(*s)
     }
 
+    /// The diagonal of the bounds (its positions are its states).
+    fn keypoint_extent(&self) -> Option<f64> {
+        Some(self.maximum_extent())
+    }
+
     fn coordinates(&self, s: &R3State) -> Vec<f64> {
         s.to_vec()
     }

@@ -226,6 +226,12 @@ impl StateSpace for Se2 {
         Some(self.embed(s))
     }
 
+    /// The diagonal of the position bounds (modes are told apart by positions).
+    fn keypoint_extent(&self) -> Option<f64> {
+        let [[x0, x1], [y0, y1]] = self.bounds;
+        Some((x1 - x0).hypot(y1 - y0))
+    }
+
     fn with_rotation_of(&self, position: &Se2State, rotation: &Se2State) -> Option<Se2State> {
         Some([position[0], position[1], rotation[2]])
     }

@@ -161,6 +161,12 @@ impl StateSpace for Se3 {
         Some(self.embed(s))
     }
 
+    /// The diagonal of the position bounds (modes are told apart by positions).
+    fn keypoint_extent(&self) -> Option<f64> {
+        let d2: f64 = self.bounds.iter().map(|[lo, hi]| (hi - lo).powi(2)).sum();
+        Some(d2.sqrt())
+    }
+
     fn with_rotation_of(&self, position: &Se3State, rotation: &Se3State) -> Option<Se3State> {
         Some(with_quat(self.embed(position), quat(rotation)))
     }

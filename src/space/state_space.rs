@@ -1,6 +1,7 @@
 //! The [`StateSpace`] trait: what the roadmap, the optimizer and the mode database need
 //! to know about a space.
 
+use super::Tolerances;
 use crate::error::Result;
 use rand::rngs::ChaCha8Rng;
 
@@ -91,6 +92,34 @@ pub trait StateSpace: Send + Sync {
     /// ```
     fn keypoints(&self, state: &Self::State, out: &mut Vec<[f64; 3]>) {
         out.extend(self.position(state));
+    }
+
+    /// The diameter of the region the [`keypoints`](Self::keypoints) can be in, in the
+    /// units of the position mode distance (metres): what ε is a fraction of under
+    /// `mode_distance = "position"`. `None` (the default) for spaces without keypoints,
+    /// whose modes are told apart by the state metric (and whose ε is a fraction of the
+    /// [`maximum_extent`](Self::maximum_extent)). Rigid bodies give the diagonal of their
+    /// position bounds, arms the diameter of their keypoints' reach
+    /// ([`Arm::keypoint_extent`](super::Arm::keypoint_extent)).
+    ///
+    /// ```
+    /// use pathmodes::prelude::*;
+    /// use pathmodes::space::{Plane, Se2};
+    /// let se2 = Se2::new([[0.0, 10.0], [0.0, 10.0]], 0.0, 0.5).unwrap();
+    /// assert_eq!(se2.keypoint_extent(), Some(200f64.sqrt()));
+    /// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+    /// assert_eq!(plane.keypoint_extent(), None);
+    /// ```
+    fn keypoint_extent(&self) -> Option<f64> {
+        None
+    }
+
+    /// The ε and ε_E of a problem that gives neither an absolute value nor a fraction:
+    /// by default fractions of the world ([`Tolerances::default`]); the paper's unit
+    /// surfaces (sphere, torus, Möbius strip, Klein bottle) keep the paper's absolute
+    /// values ([`Tolerances::PAPER`]), with which its table was measured.
+    fn default_tolerances(&self) -> Tolerances {
+        Tolerances::default()
     }
 
     /// The names of the [`keypoints`](Self::keypoints), in order, as results and MCAP

@@ -67,7 +67,14 @@ fn the_library_pipeline_records_the_parameters_that_ran() {
         })
         .expect("runs");
     assert_eq!(set.seed, 11);
-    assert_eq!(set.scene.expect("a scene").params, params);
+    // What ran, with ε and ε_E resolved on the plane: 2 % of its diagonal, 0.1 % of a
+    // mode's cost.
+    let resolved = pathmodes::PlannerParams {
+        epsilon: Some(0.02 * 10f64.hypot(10.0)),
+        epsilon_e_fraction: Some(1e-3),
+        ..params
+    };
+    assert_eq!(set.scene.expect("a scene").params, resolved);
     // The problem itself keeps its parameters.
     assert_eq!(loaded.problem.params().seed, 1);
 }

@@ -42,7 +42,7 @@ fn every_polygon_world_finds_every_required_taut_path_in_ten_seeds() {
     );
     for file in &worlds {
         let loaded = load_problem(file).unwrap();
-        let epsilon = loaded.problem.params().epsilon;
+        let epsilon = loaded.problem.epsilon();
         let mut required = 0;
         for seed in 1..=10 {
             let set = run(file, seed);
@@ -93,7 +93,7 @@ fn verify_reports_a_missing_mode_and_a_false_one() {
     let file = common::root().join("worlds/plane-cup.toml");
     let loaded = load_problem(&file).unwrap();
     let set = run(&file, 1);
-    let eps = loaded.problem.params().epsilon;
+    let eps = loaded.problem.epsilon();
     assert!(verify(&set, &loaded.scene, eps).unwrap().passed());
     // One mode fewer: a required taut path is missed.
     let mut fewer = set.clone();

@@ -3,7 +3,7 @@
 use crate::common;
 
 use pathmodes::Termination;
-use pathmodes::io::load_problem;
+use pathmodes::io::{load_problem, parse_problem};
 use pathmodes::pipeline::RunOptions;
 
 #[test]
@@ -59,6 +59,68 @@ fn two_walls_modes_pass_through_windows() {
 #[test]
 fn r3_two_walls_modes_pass_through_windows() {
     one_taut_mode_per_window_pair("worlds/r3-two-walls.toml", 0.15); // the ball's radius
+}
+
+/// `r3-two-walls` scaled ×3 (a 30 × 18 × 9 m room, 3 m windows, a 0.45 m ball) without
+/// its `epsilon`: ε and ε_E scale with the room by default, so the six window pairs are
+/// still six modes, and the result records the ε they resolved to (2 % of the room's
+/// diagonal). With the paper's absolute ε = 0.3 and ε_E = 0.01 this room is the one
+/// where paths through one window stayed apart.
+#[test]
+fn r3_two_walls_three_times_larger_keeps_its_modes() {
+    let text = std::fs::read_to_string(common::root().join("worlds/r3-two-walls.toml")).unwrap();
+    let mut file: toml::Table = text.parse().unwrap();
+    scale_lengths(&mut file, 3.0);
+    let planner = file["planner"].as_table_mut().unwrap();
+    assert!(
+        planner.remove("epsilon").is_some(),
+        "the world sets epsilon"
+    );
+    let expected = file["expect"]["modes"].as_integer().unwrap() as usize;
+    let text = toml::to_string(&file).unwrap();
+    let diagonal = 3.0 * (10f64.powi(2) + 6f64.powi(2) + 3f64.powi(2)).sqrt();
+    for seed in [1, 2] {
+        let mut loaded = parse_problem(&text, "r3-two-walls-x3.toml".as_ref()).unwrap();
+        loaded.problem.params_mut().seed = seed;
+        assert!((loaded.problem.epsilon() - 0.02 * diagonal).abs() < 1e-9);
+        let options = RunOptions {
+            scene: Some(loaded.scene.clone()),
+            ..Default::default()
+        };
+        let set = loaded.problem.run(&options).unwrap();
+        assert_eq!(set.termination, Termination::Converged, "seed {seed}");
+        assert_eq!(set.modes.len(), expected, "seed {seed}");
+        let recorded = set.scene.unwrap().params;
+        assert_eq!(recorded.epsilon, Some(loaded.problem.epsilon()));
+        assert_eq!(recorded.epsilon_e_fraction, Some(1e-3));
+    }
+}
+
+/// Multiply every length of a problem file (bounds, sizes, positions, radii, start and
+/// goal: the r3 world's states are positions) by `factor`.
+fn scale_lengths(table: &mut toml::Table, factor: f64) {
+    fn scale(value: &mut toml::Value, factor: f64) {
+        match value {
+            toml::Value::Float(x) => *x *= factor,
+            toml::Value::Integer(i) => *value = toml::Value::Float(*i as f64 * factor),
+            toml::Value::Array(items) => items.iter_mut().for_each(|v| scale(v, factor)),
+            _ => {}
+        }
+    }
+    for (key, value) in table.iter_mut() {
+        match key.as_str() {
+            "bounds" | "size" | "xyz" | "radius" | "start" | "goal" => scale(value, factor),
+            _ => match value {
+                toml::Value::Table(t) => scale_lengths(t, factor),
+                toml::Value::Array(items) => items.iter_mut().for_each(|v| {
+                    if let toml::Value::Table(t) = v {
+                        scale_lengths(t, factor);
+                    }
+                }),
+                _ => {}
+            },
+        }
+    }
 }
 
 /// The walls' x, the (y, z) centres of their 1 × 1 m windows, their thickness.
@@ -156,7 +218,7 @@ fn window_pair_optimum(first: usize, second: usize, clearance: f64) -> f64 {
 fn elbow_wall_modes_bend_the_elbow_opposite_ways() {
     let file = common::root().join("worlds/arm-elbow-wall.toml");
     let problem = load_problem(&file).unwrap().problem;
-    let epsilon = problem.params().epsilon;
+    let epsilon = problem.epsilon();
     let set = problem.run(&RunOptions::default()).unwrap();
     assert_eq!(set.modes.len(), 2);
     // The elbow's side: the sign of tool × elbow (the elbow at 0.5 m along joint 1).

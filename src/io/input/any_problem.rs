@@ -52,6 +52,18 @@ impl AnyProblem {
         crate::with_problem!(self, p => &mut p.params)
     }
 
+    /// ε in absolute units ([`Problem::epsilon`]: the file's value, or the fraction of
+    /// the world it resolves to).
+    pub fn epsilon(&self) -> f64 {
+        crate::with_problem!(self, p => p.epsilon())
+    }
+
+    /// The parameters with ε and ε_E resolved ([`Problem::resolved_params`]), as results
+    /// record them.
+    pub fn resolved_params(&self) -> PlannerParams {
+        crate::with_problem!(self, p => p.resolved_params())
+    }
+
     /// The problem's name.
     pub fn name(&self) -> &str {
         crate::with_problem!(self, p => &p.name)

@@ -112,7 +112,8 @@ impl ArmRobot {
             world.obstacles.clone(),
             params.clone(),
         )?;
-        let scene = arm_scene(&problem, spec, world.obstacles, &query, params);
+        let resolved = problem.resolved_params();
+        let scene = arm_scene(&problem, spec, world.obstacles, &query, resolved);
         Ok(LoadedProblem {
             problem: AnyProblem::Arm(problem),
             expect: Default::default(),

@@ -85,6 +85,8 @@ pub fn parse_problem(text: &str, origin: &Path) -> Result<LoadedProblem> {
         scene.start_point = p.space.embed(&p.start);
         scene.goal_point = p.space.embed(&p.goal);
     });
+    // Results that take the scene as it is (compress) record ε and ε_E resolved, as runs do.
+    scene.params = problem.resolved_params();
     Ok(LoadedProblem {
         problem,
         expect,

@@ -3,7 +3,7 @@
 use super::area::{wrap_angle, wrap_counting, wrap_difference};
 use super::{AreaSampler, Parametrization, Point2, point2_from};
 use crate::error::Result;
-use crate::space::{Measure, PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace, Tolerances};
 use rand::RngExt;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -144,6 +144,11 @@ impl StateSpace for Klein {
     /// between `(0, π/2)` and `(π/2, 3π/2)`.
     fn maximum_extent(&self) -> f64 {
         FRAC_PI_2 * 5f64.sqrt()
+    }
+
+    /// The paper's absolute ε = 0.3 and ε_E = 0.01: its table was measured with them.
+    fn default_tolerances(&self) -> Tolerances {
+        Tolerances::PAPER
     }
 
     fn enforce_bounds(&self, s: &mut Point2) {

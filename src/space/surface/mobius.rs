@@ -3,7 +3,7 @@
 use super::area::{wrap_counting, wrap_difference};
 use super::{AreaSampler, Parametrization, Point2, point2_from};
 use crate::error::{Error, Result};
-use crate::space::{Measure, PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace, Tolerances};
 use rand::RngExt;
 use std::f64::consts::{PI, TAU};
 
@@ -168,6 +168,11 @@ impl StateSpace for Mobius {
     fn maximum_extent(&self) -> f64 {
         let w = self.geometry.half_width;
         PI + w * w / PI
+    }
+
+    /// The paper's absolute ε = 0.3 and ε_E = 0.01: its table was measured with them.
+    fn default_tolerances(&self) -> Tolerances {
+        Tolerances::PAPER
     }
 
     fn enforce_bounds(&self, s: &mut Point2) {

@@ -2,7 +2,7 @@
 
 use super::{Parametrization, point2_from};
 use crate::error::{Error, Result};
-use crate::space::{Measure, PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace, Tolerances};
 use rand::RngExt;
 use std::f64::consts::{PI, TAU};
 
@@ -202,6 +202,11 @@ impl StateSpace for Sphere {
 
     fn maximum_extent(&self) -> f64 {
         PI * self.radius
+    }
+
+    /// The paper's absolute ε = 0.3 and ε_E = 0.01: its table was measured with them.
+    fn default_tolerances(&self) -> Tolerances {
+        Tolerances::PAPER
     }
 
     fn enforce_bounds(&self, s: &mut SpherePoint) {

@@ -3,7 +3,7 @@
 use super::area::{wrap_angle, wrap_difference};
 use super::{AreaSampler, Parametrization, Point2, point2_from};
 use crate::error::{Error, Result};
-use crate::space::{Measure, PlannerRng, StateSpace};
+use crate::space::{Measure, PlannerRng, StateSpace, Tolerances};
 use rand::RngExt;
 use std::f64::consts::{PI, SQRT_2, TAU};
 
@@ -122,6 +122,11 @@ impl StateSpace for Torus {
 
     fn maximum_extent(&self) -> f64 {
         PI * SQRT_2
+    }
+
+    /// The paper's absolute ε = 0.3 and ε_E = 0.01: its table was measured with them.
+    fn default_tolerances(&self) -> Tolerances {
+        Tolerances::PAPER
     }
 
     fn enforce_bounds(&self, s: &mut Point2) {

@@ -253,7 +253,7 @@ fn run_once(
     params.seed = seed;
     params.time_limit = Some(args.time_limit);
     params.validate()?;
-    let epsilon = params.epsilon;
+    let epsilon = loaded.problem.epsilon();
     bars.start(format!("{} seed {seed}", world.name));
     let set = estimate(&loaded.problem, Some(loaded.scene.clone()), stop, bars)?;
     let report = match verify(&set, &loaded.scene, epsilon) {

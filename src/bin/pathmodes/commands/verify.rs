@@ -19,7 +19,7 @@ pub fn verify(args: VerifyArgs) -> anyhow::Result<()> {
         message: e.to_string(),
     })?;
     let loaded = load_problem(&args.problem)?;
-    let epsilon = loaded.problem.params().epsilon;
+    let epsilon = loaded.problem.epsilon();
     let report = compare(&set, &loaded.scene, epsilon)?;
     print_report(&report);
     if let Some(out) = args.json {
