@@ -43,12 +43,14 @@ pub struct PlannerParams {
     /// a rigid body's position bounds, the diameter of an arm's keypoints' reach, the
     /// space's maximum extent under the state metric); the space's default when absent
     /// ([`StateSpace::default_tolerances`]: [`DEFAULT_EPSILON_FRACTION`], arms
-    /// [`ARM_EPSILON_FRACTION`], the paper's absolute ε = 0.3 on its surfaces). Not
+    /// [`ARM_EPSILON_FRACTION`] or [`ARM_STATE_EPSILON_FRACTION`], the paper's absolute
+    /// ε = 0.3 on its surfaces). Not
     /// together with `epsilon`.
     ///
     /// [`StateSpace::default_tolerances`]: crate::space::StateSpace::default_tolerances
     /// [`DEFAULT_EPSILON_FRACTION`]: crate::space::DEFAULT_EPSILON_FRACTION
     /// [`ARM_EPSILON_FRACTION`]: crate::space::ARM_EPSILON_FRACTION
+    /// [`ARM_STATE_EPSILON_FRACTION`]: crate::space::ARM_STATE_EPSILON_FRACTION
     #[serde(skip_serializing_if = "Option::is_none")]
     pub epsilon_fraction: Option<f64>,
     /// ε_E: a cost change at most this large counts as "no change". Absolute when given;

@@ -171,6 +171,13 @@ impl<S: StateSpace> Problem<S> {
         }
     }
 
+    /// Whether modes are told apart by the keypoints (the position distance on a space
+    /// with keypoints), not by the state metric.
+    fn by_keypoints(&self) -> bool {
+        self.params.mode_distance == ModeDistance::Position
+            && self.space.keypoint_extent().is_some()
+    }
+
     /// ε in absolute units (those of the mode distance): the problem's `epsilon` when
     /// given, else its `epsilon_fraction` × [`mode_extent`](Self::mode_extent), else the
     /// space's default ([`StateSpace::default_tolerances`]: 2 % of the mode extent, the
@@ -197,7 +204,7 @@ impl<S: StateSpace> Problem<S> {
         let tolerance = match (self.params.epsilon, self.params.epsilon_fraction) {
             (Some(e), _) => Tolerance::Absolute(e),
             (None, Some(f)) => Tolerance::Fraction(f),
-            (None, None) => self.space.default_tolerances().epsilon,
+            (None, None) => self.space.default_tolerances(self.by_keypoints()).epsilon,
         };
         match tolerance {
             Tolerance::Absolute(e) => e,
@@ -211,7 +218,7 @@ impl<S: StateSpace> Problem<S> {
         match (self.params.epsilon_e, self.params.epsilon_e_fraction) {
             (Some(e), _) => Tolerance::Absolute(e),
             (None, Some(f)) => Tolerance::Fraction(f),
-            (None, None) => self.space.default_tolerances().epsilon_e,
+            (None, None) => self.space.default_tolerances(self.by_keypoints()).epsilon_e,
         }
     }
 

@@ -3,7 +3,10 @@
 use crate::error::{Error, Result};
 use crate::robot::{ArmGroup, JointKind, Robot, forward_kinematics, forward_kinematics_into};
 use crate::space::se2::{check_coordinates, wrap_pi};
-use crate::space::{ARM_EPSILON_FRACTION, Measure, PlannerRng, StateSpace, Tolerance, Tolerances};
+use crate::space::{
+    ARM_EPSILON_FRACTION, ARM_STATE_EPSILON_FRACTION, Measure, PlannerRng, StateSpace, Tolerance,
+    Tolerances,
+};
 use nalgebra::Isometry3;
 use rand::RngExt;
 use std::cell::RefCell;
@@ -405,11 +408,17 @@ impl StateSpace for Arm {
         })
     }
 
-    /// ε: [`ARM_EPSILON_FRACTION`] of the mode extent (the keypoints' reach under the
-    /// position distance); ε_E the default share of the cost.
-    fn default_tolerances(&self) -> Tolerances {
+    /// ε: [`ARM_EPSILON_FRACTION`] of the keypoints' reach under the position distance,
+    /// [`ARM_STATE_EPSILON_FRACTION`] of the joint space's extent under the state
+    /// metric; ε_E the default share of the cost.
+    fn default_tolerances(&self, by_keypoints: bool) -> Tolerances {
+        let fraction = if by_keypoints {
+            ARM_EPSILON_FRACTION
+        } else {
+            ARM_STATE_EPSILON_FRACTION
+        };
         Tolerances {
-            epsilon: Tolerance::Fraction(ARM_EPSILON_FRACTION),
+            epsilon: Tolerance::Fraction(fraction),
             ..Tolerances::default()
         }
     }
@@ -572,6 +581,25 @@ mod tests {
         // A bound, not the exact diameter: the offsets need not line up (here 1.08 m).
         assert!(widest <= arm.keypoint_extent() + 1e-12, "{widest}");
         assert!(widest > 1.0, "{widest}");
+    }
+
+    /// ε is 15 % of the reach under the position distance, 4 % of the joint space under
+    /// the state metric (the share of the reach would merge distinct windings).
+    #[test]
+    fn arms_default_to_their_own_fractions() {
+        let arm = arm();
+        assert_eq!(
+            arm.default_tolerances(true).epsilon,
+            Tolerance::Fraction(0.15)
+        );
+        assert_eq!(
+            arm.default_tolerances(false).epsilon,
+            Tolerance::Fraction(0.04)
+        );
+        assert_eq!(
+            arm.default_tolerances(true).epsilon_e,
+            Tolerance::Fraction(1e-3)
+        );
     }
 
     /// Other keypoints change the extent: a fixed post 3 m from the lift's axis.

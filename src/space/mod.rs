@@ -20,6 +20,6 @@ pub use se3::{Se3, Se3State};
 pub use state_space::{PlannerRng, StateSpace};
 pub use surface::{Klein, Mobius, Plane, Point2, Sphere, SpherePoint, Torus};
 pub use tolerance::{
-    ARM_EPSILON_FRACTION, DEFAULT_EPSILON_E_FRACTION, DEFAULT_EPSILON_FRACTION, PAPER_EPSILON,
-    PAPER_EPSILON_E, Tolerance, Tolerances,
+    ARM_EPSILON_FRACTION, ARM_STATE_EPSILON_FRACTION, DEFAULT_EPSILON_E_FRACTION,
+    DEFAULT_EPSILON_FRACTION, PAPER_EPSILON, PAPER_EPSILON_E, Tolerance, Tolerances,
 };

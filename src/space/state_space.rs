@@ -114,11 +114,13 @@ pub trait StateSpace: Send + Sync {
         None
     }
 
-    /// The ε and ε_E of a problem that gives neither an absolute value nor a fraction:
-    /// by default fractions of the world ([`Tolerances::default`]); the paper's unit
-    /// surfaces (sphere, torus, Möbius strip, Klein bottle) keep the paper's absolute
-    /// values ([`Tolerances::PAPER`]), with which its table was measured.
-    fn default_tolerances(&self) -> Tolerances {
+    /// The ε and ε_E of a problem that gives neither an absolute value nor a fraction,
+    /// when modes are told apart by the keypoints (`by_keypoints`: the position distance
+    /// on a space with keypoints) or by the state metric: by default fractions of the
+    /// world ([`Tolerances::default`]); the paper's unit surfaces (sphere, torus, Möbius
+    /// strip, Klein bottle) keep the paper's absolute values ([`Tolerances::PAPER`]),
+    /// with which its table was measured; arms take their own fractions.
+    fn default_tolerances(&self, _by_keypoints: bool) -> Tolerances {
         Tolerances::default()
     }
 

@@ -13,6 +13,14 @@ pub const DEFAULT_EPSILON_FRACTION: f64 = 0.02;
 /// 0.5 s, with the same modes.
 pub const ARM_EPSILON_FRACTION: f64 = 0.15;
 
+/// The default ε of arms under `mode_distance = "state"`, as a fraction of the joint
+/// space's maximum extent: 4 %, 0.28-0.36 rad on the repository's arms (extents 6.9-8.9),
+/// where the absolute 0.3 was used before. Measured, seeds 1-3: `arm-planar3-pole` 17 /
+/// 18 / 17 modes (15 / 18 / 16 with 0.3; 22-30 at 2 %), `arm6-bar` 2 / 2 / 2 (as with 0.3;
+/// 1 / 1 / 1 at 15 %, the fraction of the position distance, which merged its two
+/// classes), `arm-elbow-wall` 2 / 2 / 2.
+pub const ARM_STATE_EPSILON_FRACTION: f64 = 0.04;
+
 /// The default ε_E as a fraction of a mode's cost: 0.1 %, 0.01 on a path 10 long (the
 /// paper's absolute value on a path of that length).
 pub const DEFAULT_EPSILON_E_FRACTION: f64 = 1e-3;

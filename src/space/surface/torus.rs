@@ -125,7 +125,7 @@ impl StateSpace for Torus {
     }
 
     /// The paper's absolute ε = 0.3 and ε_E = 0.01: its table was measured with them.
-    fn default_tolerances(&self) -> Tolerances {
+    fn default_tolerances(&self, _by_keypoints: bool) -> Tolerances {
         Tolerances::PAPER
     }
 
