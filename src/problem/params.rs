@@ -185,7 +185,7 @@ impl Default for PlannerParams {
             pair_sweep: true,
             pair_cost_ratio: 2.0,
             pair_proposals: 0.5,
-            pair_candidates: 2.0,
+            pair_candidates: 3.0,
             taut_check: true,
             max_cost_ratio: None,
             equivalence: Equivalence::Symmetric,
