@@ -56,11 +56,10 @@ impl<S: StateSpace> Mode<S> {
 
     /// Whether an iteration that leaves the path at `cost` continues the run of stable
     /// iterations: the cost is still within ε_E of where the run began (an optimizer that
-    /// creeps by slightly less than ε_E per iteration is still moving). A relative ε_E
-    /// is taken of the cost where the run began, so that the run's bound does not move
-    /// with the cost it bounds.
+    /// creeps by slightly less than ε_E per iteration is still moving; see
+    /// [`Problem::cost_unchanged`]).
     fn stays_stable(&self, problem: &Problem<S>, cost: f64) -> bool {
-        (self.anchor_cost - cost).abs() <= problem.epsilon_e(self.anchor_cost)
+        problem.cost_unchanged(self.anchor_cost, cost)
     }
 
     /// Replace the path after one optimizer iteration and update convergence.

@@ -170,7 +170,7 @@ fn simplified_length<S: StateSpace>(p: &Problem<S>, mut path: Vec<S::State>, see
     for i in 0..1000u64 {
         path = simplifier.iterate(p, &path, seed.wrapping_mul(1000).wrapping_add(i));
         let cost = p.path_cost(&path);
-        if (anchor - cost).abs() <= p.epsilon_e(anchor) {
+        if p.cost_unchanged(anchor, cost) {
             stable += 1;
             if stable >= p.params.n_e {
                 break;

@@ -242,6 +242,14 @@ impl<S: StateSpace> Problem<S> {
         }
     }
 
+    /// Whether a cost moved from `anchor` to `cost` counts as "no change": within ε_E
+    /// of `anchor` (a relative ε_E taken of `anchor`, so that a run's bound does not move
+    /// with the cost it bounds). The one stability rule of modes and of the pipeline's
+    /// length estimates.
+    pub(crate) fn cost_unchanged(&self, anchor: f64, cost: f64) -> bool {
+        (anchor - cost).abs() <= self.epsilon_e(anchor)
+    }
+
     /// The parameters with ε resolved to its absolute value (`epsilon`, no
     /// `epsilon_fraction`) and ε_E to its absolute value when it is one (`epsilon_e`),
     /// else to its fraction (`epsilon_e_fraction`): what results record, so that a run

@@ -65,7 +65,7 @@ pub struct Arm {
     template: Vec<f64>,
     /// The links whose origins are the keypoints, in order.
     keypoint_links: Vec<usize>,
-    /// The diameter of the keypoints' reach ([`keypoint_reach`]), kept up to date by
+    /// The diameter of the keypoints' reach ([`keypoint_reach`], the trait's `keypoint_extent`), kept up to date by
     /// the builders: ε scales with it, and the database asks for ε at every comparison.
     keypoint_extent: f64,
 }
@@ -177,44 +177,6 @@ impl Arm {
         }
         self.weights = weights;
         Ok(self)
-    }
-
-    /// The diameter of the region the keypoints can reach, in metres: what ε is a
-    /// fraction of under `mode_distance = "position"`. Each keypoint moves about its
-    /// *pivot*, the origin of the first group joint on its way from the root (fixed
-    /// while the group moves; placed by the template), and stays within its *reach* of
-    /// it: the sum of the origin offsets of the joints between the pivot and the
-    /// keypoint, plus the travel of the prismatic ones. The diameter is the largest
-    /// `|pivotᵢ − pivotⱼ| + reachᵢ + reachⱼ` over pairs of keypoints (`2 × reach` for
-    /// one chain): a bound that holds at every configuration, computed once.
-    ///
-    /// ```
-    /// use pathmodes::prelude::*;
-    /// use pathmodes::robot::{ArmGroup, Robot};
-    /// use pathmodes::space::Arm;
-    /// use std::sync::Arc;
-    /// // Two links of 0.5 m: the tip reaches 1 m from the shoulder, 2 m across; the
-    /// // shoulder's own 0.3 m above the base does not move.
-    /// let urdf = r#"<robot name="r">
-    ///   <link name="base"/><link name="upper"/><link name="fore"/><link name="tip"/>
-    ///   <joint name="shoulder" type="continuous"><parent link="base"/><child link="upper"/>
-    ///     <origin xyz="0 0 0.3"/><axis xyz="0 0 1"/></joint>
-    ///   <joint name="elbow" type="continuous"><parent link="upper"/><child link="fore"/>
-    ///     <origin xyz="0.5 0 0"/><axis xyz="0 0 1"/></joint>
-    ///   <joint name="wrist" type="fixed"><parent link="fore"/><child link="tip"/>
-    ///     <origin xyz="0.5 0 0"/></joint>
-    /// </robot>"#;
-    /// let robot = Arc::new(Robot::from_urdf_str(urdf, std::path::Path::new(".")).unwrap());
-    /// let group = ArmGroup::from_joint_names(&robot, &["shoulder", "elbow"]).unwrap();
-    /// let arm = Arm::new(robot, group).unwrap();
-    /// // The default keypoints end at the forearm's origin (the elbow), 0.5 m out.
-    /// assert_eq!(arm.keypoint_names(), ["fore", "upper"]);
-    /// assert!((arm.keypoint_extent() - 1.0).abs() < 1e-12);
-    /// let arm = arm.with_keypoints(&["fore", "tip"]).unwrap();
-    /// assert!((arm.keypoint_extent() - 2.0).abs() < 1e-12);
-    /// ```
-    pub fn keypoint_extent(&self) -> f64 {
-        self.keypoint_extent
     }
 
     /// The robot.
@@ -423,7 +385,40 @@ impl StateSpace for Arm {
         }
     }
 
-    /// The diameter of the keypoints' reach: see [`Arm::keypoint_extent`].
+    /// The diameter of the region the keypoints can reach, in metres: what ε is a
+    /// fraction of under `mode_distance = "position"`. Each keypoint moves about its
+    /// *pivot*, the origin of the first group joint on its way from the root (fixed
+    /// while the group moves; placed by the template), and stays within its *reach* of
+    /// it: the sum of the origin offsets of the joints between the pivot and the
+    /// keypoint, plus the travel of the prismatic ones. The diameter is the largest
+    /// `|pivotᵢ − pivotⱼ| + reachᵢ + reachⱼ` over pairs of keypoints (`2 × reach` for
+    /// one chain): a bound that holds at every configuration, computed once.
+    ///
+    /// ```
+    /// use pathmodes::prelude::*;
+    /// use pathmodes::robot::{ArmGroup, Robot};
+    /// use pathmodes::space::Arm;
+    /// use std::sync::Arc;
+    /// // Two links of 0.5 m: the tip reaches 1 m from the shoulder, 2 m across; the
+    /// // shoulder's own 0.3 m above the base does not move.
+    /// let urdf = r#"<robot name="r">
+    ///   <link name="base"/><link name="upper"/><link name="fore"/><link name="tip"/>
+    ///   <joint name="shoulder" type="continuous"><parent link="base"/><child link="upper"/>
+    ///     <origin xyz="0 0 0.3"/><axis xyz="0 0 1"/></joint>
+    ///   <joint name="elbow" type="continuous"><parent link="upper"/><child link="fore"/>
+    ///     <origin xyz="0.5 0 0"/><axis xyz="0 0 1"/></joint>
+    ///   <joint name="wrist" type="fixed"><parent link="fore"/><child link="tip"/>
+    ///     <origin xyz="0.5 0 0"/></joint>
+    /// </robot>"#;
+    /// let robot = Arc::new(Robot::from_urdf_str(urdf, std::path::Path::new(".")).unwrap());
+    /// let group = ArmGroup::from_joint_names(&robot, &["shoulder", "elbow"]).unwrap();
+    /// let arm = Arm::new(robot, group).unwrap();
+    /// // The default keypoints end at the forearm's origin (the elbow), 0.5 m out.
+    /// assert_eq!(arm.keypoint_names(), ["fore", "upper"]);
+    /// assert!((arm.keypoint_extent().unwrap() - 1.0).abs() < 1e-12);
+    /// let arm = arm.with_keypoints(&["fore", "tip"]).unwrap();
+    /// assert!((arm.keypoint_extent().unwrap() - 2.0).abs() < 1e-12);
+    /// ```
     fn keypoint_extent(&self) -> Option<f64> {
         Some(self.keypoint_extent)
     }
@@ -462,7 +457,7 @@ impl Measure for Arm {
     }
 }
 
-/// The diameter of the region `arm`'s keypoints can reach (see [`Arm::keypoint_extent`]).
+/// The diameter of the region `arm`'s keypoints can reach (the `keypoint_extent` of [`Arm`]: see there).
 fn keypoint_reach(arm: &Arm) -> f64 {
     let robot = &*arm.robot;
     let poses = forward_kinematics(robot, &arm.template);
@@ -547,6 +542,10 @@ mod tests {
         <origin xyz="3 0 0"/></joint>
     </robot>"#;
 
+    fn reach(arm: &Arm) -> f64 {
+        StateSpace::keypoint_extent(arm).expect("arms have keypoints")
+    }
+
     fn arm() -> Arm {
         let robot = Arc::new(Robot::from_urdf_str(URDF, std::path::Path::new(".")).unwrap());
         let group = ArmGroup::from_joint_names(&robot, &["lift", "turn"]).unwrap();
@@ -558,13 +557,9 @@ mod tests {
     /// carriage and the arm link, reach 0.4 + 0.1.)
     #[test]
     fn the_reach_counts_offsets_and_travel_below_the_first_group_joint() {
-        assert!((arm().keypoint_extent() - 1.0).abs() < 1e-12);
+        assert!((reach(&arm()) - 1.0).abs() < 1e-12);
         let arm = arm().with_keypoints(&["tip"]).unwrap();
-        assert!(
-            (arm.keypoint_extent() - 2.0).abs() < 1e-12,
-            "{}",
-            arm.keypoint_extent()
-        );
+        assert!((reach(&arm) - 2.0).abs() < 1e-12, "{}", reach(&arm));
         // Every configuration's keypoints lie within the bound.
         let mut rng = <PlannerRng as rand::SeedableRng>::seed_from_u64(3);
         let (mut points, mut widest) = (Vec::new(), 0.0f64);
@@ -579,7 +574,7 @@ mod tests {
             }
         }
         // A bound, not the exact diameter: the offsets need not line up (here 1.08 m).
-        assert!(widest <= arm.keypoint_extent() + 1e-12, "{widest}");
+        assert!(widest <= reach(&arm) + 1e-12, "{widest}");
         assert!(widest > 1.0, "{widest}");
     }
 
@@ -609,10 +604,6 @@ mod tests {
         // From the post (3, 0, 0) to the far side of the tip's sphere round the lift's
         // origin (0, 0, 0.2), of radius 1.
         let expected = (9.0f64 + 0.04).sqrt() + 1.0;
-        assert!(
-            (arm.keypoint_extent() - expected).abs() < 1e-12,
-            "{}",
-            arm.keypoint_extent()
-        );
+        assert!((reach(&arm) - expected).abs() < 1e-12, "{}", reach(&arm));
     }
 }

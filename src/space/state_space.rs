@@ -100,7 +100,7 @@ pub trait StateSpace: Send + Sync {
     /// whose modes are told apart by the state metric (and whose ε is a fraction of the
     /// [`maximum_extent`](Self::maximum_extent)). Rigid bodies give the diagonal of their
     /// position bounds, arms the diameter of their keypoints' reach
-    /// ([`Arm::keypoint_extent`](super::Arm::keypoint_extent)).
+    /// (see [`Arm`](super::Arm)).
     ///
     /// ```
     /// use pathmodes::prelude::*;

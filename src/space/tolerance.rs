@@ -6,7 +6,7 @@
 pub const DEFAULT_EPSILON_FRACTION: f64 = 0.02;
 
 /// The default ε of arms, as a fraction of the diameter of their keypoints' reach
-/// ([`Arm::keypoint_extent`](super::Arm::keypoint_extent)): 15 %, 0.3 m on the
+/// (see [`Arm`](super::Arm)): 15 %, 0.3 m on the
 /// repository's arms of 1 m reach (the absolute value they were tuned with). Arms need a
 /// larger share than rigid bodies: the optimizer's edits may move the keypoints by ε/2
 /// at most, and at 2 % (0.04 m) `arm-elbow-wall` took 8-12 s to converge instead of
