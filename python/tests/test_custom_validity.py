@@ -44,7 +44,12 @@ def test_python_checker_gives_the_built_in_modes(seed, tmp_path):
     # checks segments exactly by default, so the comparison is with its sampled check.
     text = (WORLDS / "plane-two-discs.toml").read_text()
     world = tmp_path / "plane-two-discs.toml"
-    world.write_text(text.replace("[planner]\n", '[planner]\nmotion = "discrete"\n', 1))
+    # No time limit that a slow machine could reach: the Python checker is called about a
+    # million times, and a run cut short by the clock is not comparable bit for bit. Fewer
+    # failures (300, as planner below) keep the run short; the three modes are still found.
+    planner = '[planner]\nmotion = "discrete"\ntime_limit = 600.0\n'
+    text = text.replace("[planner]\n", planner, 1).replace("max_failures = 1000", "max_failures = 300")
+    world.write_text(text)
     built_in = pathmodes.load_problem(world).run(seed=seed)
     calls = 0
 
@@ -53,7 +58,7 @@ def test_python_checker_gives_the_built_in_modes(seed, tmp_path):
         calls += 1
         return discs_free(state)
 
-    result = custom(counted).run(seed=seed)
+    result = custom(counted, planner={"max_failures": 300, "time_limit": 600.0}).run(seed=seed)
     assert calls > 1000
     assert result.termination == built_in.termination == "converged"
     assert len(result) == len(built_in) == 3
