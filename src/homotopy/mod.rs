@@ -25,6 +25,6 @@ pub use label::{Labeller, label, plane_class, plane_points};
 pub use se2::se2_points;
 pub use sphere::SphereCuts;
 pub use surface_word::{CutSystem, deck_label};
-pub use taut::{TautPath, taut_paths};
+pub use taut::{TautPath, taut_paths, taut_paths_near};
 pub use verify::{LENGTH_TOLERANCE, ModeCheck, REQUIRED_RATIO, TruthPath, Verification, verify};
 pub use word::Word;

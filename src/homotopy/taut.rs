@@ -41,7 +41,33 @@ pub struct TautPath {
 /// assert!((paths[0].length - paths[1].length).abs() < 1e-9);
 /// ```
 pub fn taut_paths(scene: &Scene, max_length: f64) -> Result<Vec<TautPath>> {
-    let world = World::of(scene)?;
+    enumerate(World::of(scene, None)?, scene, max_length)
+}
+
+/// The taut paths no longer than `max_length` that may lie within `within` of the
+/// polyline `near` (Hausdorff): those that wrap only vertices within `within` of it, a
+/// necessary condition, since every point of such a path is that close. A search among
+/// a few vertices, so it reaches lengths the full enumeration cannot: `verify` asks it
+/// whether a path has a sibling within ε that winds once more round the same obstacle.
+///
+/// ```
+/// use pathmodes::homotopy::{taut_paths, taut_paths_near};
+/// let loaded = pathmodes::io::load_problem("worlds/plane-cup.toml".as_ref()).unwrap();
+/// let over = taut_paths(&loaded.scene, 20.0).unwrap().remove(0);
+/// // Every path found wraps only corners near the first one, itself among them.
+/// let near = taut_paths_near(&loaded.scene, 20.0, &over.points, 0.3).unwrap();
+/// assert!(near.iter().any(|p| p.class == over.class));
+/// ```
+pub fn taut_paths_near(
+    scene: &Scene,
+    max_length: f64,
+    near: &[[f64; 2]],
+    within: f64,
+) -> Result<Vec<TautPath>> {
+    enumerate(World::of(scene, Some((near, within)))?, scene, max_length)
+}
+
+fn enumerate(world: World, scene: &Scene, max_length: f64) -> Result<Vec<TautPath>> {
     let n = world.nodes.len();
     let visible: Vec<Vec<bool>> = (0..n)
         .map(|i| {
@@ -105,7 +131,9 @@ struct World {
 }
 
 impl World {
-    fn of(scene: &Scene) -> Result<Self> {
+    /// The scene's visibility graph; with `keep`, only the vertices within the distance
+    /// of the polyline.
+    fn of(scene: &Scene, keep: Option<(&[[f64; 2]], f64)>) -> Result<Self> {
         let unsupported = |what: &str| Error::InvalidProblem {
             message: format!(
                 "the taut-path ground truth needs a plane with polygon obstacles and a point robot; this problem has {what}"
@@ -160,7 +188,8 @@ impl World {
                 let inside = bounds.is_none_or(|[[x0, x1], [y0, y1]]| {
                     x0 < b[0] && b[0] < x1 && y0 < b[1] && b[1] < y1
                 });
-                if convex && inside {
+                let kept = keep.is_none_or(|(line, within)| polyline_distance(line, b) <= within);
+                if convex && inside && kept {
                     nodes.push(Node {
                         at: b,
                         vertex: Some((pi, j)),
@@ -320,6 +349,28 @@ impl World {
     }
 }
 
+/// The distance from `x` to the nearest point of the polyline `line`.
+pub(super) fn polyline_distance(line: &[[f64; 2]], x: [f64; 2]) -> f64 {
+    let segment = |a: [f64; 2], b: [f64; 2]| {
+        let (d, r) = (sub(b, a), sub(x, a));
+        let len2 = d[0] * d[0] + d[1] * d[1];
+        let t = if len2 > 0.0 {
+            ((r[0] * d[0] + r[1] * d[1]) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        dist(x, [a[0] + t * d[0], a[1] + t * d[1]])
+    };
+    match line {
+        [] => f64::INFINITY,
+        [p] => dist(*p, x),
+        _ => line
+            .windows(2)
+            .map(|w| segment(w[0], w[1]))
+            .fold(f64::INFINITY, f64::min),
+    }
+}
+
 /// The parameter of `x` on the segment from `p` along `d`, if it lies on it.
 fn on_segment(p: [f64; 2], d: [f64; 2], x: [f64; 2]) -> Option<f64> {
     let len2 = d[0] * d[0] + d[1] * d[1];
@@ -379,6 +430,28 @@ mod tests {
         // Winding once round the square costs at least its perimeter more.
         let long = taut_paths(&scene, 30.0).unwrap();
         assert!(long.len() > 2 && long[2].length > expected + 8.0 - 1e-9);
+    }
+
+    #[test]
+    fn the_near_search_finds_a_loops_sibling_beyond_the_full_ones_reach() {
+        let scene = square_scene();
+        // The once-wound loop: the shortest path longer than the two direct ones.
+        let all = taut_paths(&scene, 30.0).unwrap();
+        let looped = &all[2];
+        // The path winding once more lies within ε of it (it retraces the square's
+        // corners), and it is found among the loop's own corners alone.
+        let near = taut_paths_near(&scene, 2.0 * looped.length + 1.0, &looped.points, 0.3).unwrap();
+        let twice = near
+            .iter()
+            .find(|p| p.class != looped.class && p.length > looped.length + 8.0 - 1e-9);
+        assert!(twice.is_some(), "{near:?}");
+        // Far from the square no corner is kept: only a straight path could be found,
+        // and it is blocked.
+        assert!(
+            taut_paths_near(&scene, 30.0, &[[1.0, 9.0], [9.0, 9.0]], 0.3)
+                .unwrap()
+                .is_empty()
+        );
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! [`verify`]: a run's modes against the taut-path ground truth of its plane problem.
 
-use super::{Labeller, plane_class, taut_paths};
+use super::taut::polyline_distance;
+use super::{Labeller, plane_class, taut_paths, taut_paths_near};
 use crate::ModeSet;
 use crate::distance::{Equivalence, densify, hausdorff};
 use crate::error::Result;
@@ -25,7 +26,9 @@ pub struct TruthPath {
     pub class: Option<String>,
     /// Start, wrapped vertices, goal.
     pub points: Vec<[f64; 2]>,
-    /// Hausdorff distance to the nearest other taut path of the ground truth.
+    /// Hausdorff distance to the nearest other taut path of the ground truth; for a path
+    /// that could be required, also to any longer one within ε (a sibling that winds once
+    /// more round an obstacle it winds round may be longer than every path enumerated).
     pub nearest_other: f64,
     /// Whether the run must find it: no longer than [`REQUIRED_RATIO`] × the shortest,
     /// and every other taut path farther than ε (the estimator merges paths within ε).
@@ -86,7 +89,8 @@ impl Verification {
 
 /// Compare `set`'s modes with every taut path of `scene` no longer than the longer of
 /// [`REQUIRED_RATIO`] × the shortest and the longest mode (plus tolerance), with the
-/// problem's `epsilon`.
+/// problem's `epsilon`. Which paths are required depends on the scene and ε alone (not
+/// on the run's longest mode): see [`TruthPath::nearest_other`].
 pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification> {
     let plane = plane_of(scene);
     let labeller = Labeller::new(scene);
@@ -118,29 +122,47 @@ pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification
         .iter()
         .enumerate()
         .map(|(i, t)| {
-            let nearest_other = (0..truth.len())
+            // The exact minimum, cheaply: candidates in the order of a lower bound (how
+            // far a corner of one is from the other polyline), each compared only while
+            // it could beat the best so far, and with that best as the cutoff.
+            let mut order: Vec<(f64, usize)> = (0..truth.len())
                 .filter(|&j| j != i)
-                .map(|j| {
-                    hausdorff(
-                        &plane,
-                        &dense_truth[i],
-                        &dense_truth[j],
-                        Equivalence::Symmetric,
-                        f64::INFINITY,
-                    )
-                })
-                .fold(f64::INFINITY, f64::min);
-            TruthPath {
+                .map(|j| (corner_gap(&t.points, &truth[j].points), j))
+                .collect();
+            order.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut enumerated = f64::INFINITY;
+            for (gap, j) in order {
+                if gap >= enumerated {
+                    break;
+                }
+                let h = hausdorff(
+                    &plane,
+                    &dense_truth[i],
+                    &dense_truth[j],
+                    Equivalence::Symmetric,
+                    enumerated,
+                );
+                enumerated = enumerated.min(h);
+            }
+            let short = t.length <= REQUIRED_RATIO * shortest * (1.0 + 1e-9);
+            // Isolation must not depend on how far the run made the enumeration reach:
+            // a short path's siblings within ε are searched for among its own corners.
+            let siblings = if short && enumerated > epsilon {
+                nearest_sibling(scene, &plane, t, epsilon, step, &dense_truth[i])?
+            } else {
+                f64::INFINITY
+            };
+            let nearest_other = enumerated.min(siblings);
+            Ok(TruthPath {
                 length: t.length,
                 class: labeller.label(&to_states(&t.points)),
                 points: t.points.clone(),
                 nearest_other,
-                required: t.length <= REQUIRED_RATIO * shortest * (1.0 + 1e-9)
-                    && nearest_other > epsilon,
+                required: short && nearest_other > epsilon,
                 found_by: None,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let mut modes = Vec::new();
     for (mi, m) in set.modes.iter().enumerate() {
         let states: Vec<[f64; 2]> = m
@@ -183,6 +205,60 @@ pub fn verify(set: &ModeSet, scene: &Scene, epsilon: f64) -> Result<Verification
         truth: records,
         modes,
     })
+}
+
+/// A lower bound on the Hausdorff distance of two polylines: the farthest any corner of
+/// one is from the other (corners are points of the paths, and a densified polyline's
+/// points lie on it).
+fn corner_gap(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    let directed = |a: &[[f64; 2]], b: &[[f64; 2]]| {
+        a.iter()
+            .map(|&p| polyline_distance(b, p))
+            .fold(0.0, f64::max)
+    };
+    directed(a, b).max(directed(b, a))
+}
+
+/// The Hausdorff distance from `path` to its nearest other taut path, when that is within
+/// `epsilon` (infinite when no other path is). Such a path wraps only corners within ε
+/// of `path`; it bends round the same corners (and is about as long) or winds once more
+/// round an obstacle that `path` winds round, and that extra loop runs within ε of `path`,
+/// so it is no longer than `path` plus a few ε: twice its length bounds the search.
+fn nearest_sibling(
+    scene: &Scene,
+    plane: &Plane,
+    path: &super::TautPath,
+    epsilon: f64,
+    step: f64,
+    dense: &[[f64; 2]],
+) -> Result<f64> {
+    let near = taut_paths_near(
+        scene,
+        2.0 * path.length + 4.0 * epsilon,
+        &path.points,
+        epsilon,
+    )?;
+    // Every corner of `path` must be near the other one too: a cheap test that leaves
+    // few for the dense comparison, which stops at ε (only "within ε or not" matters).
+    let within = |other: &super::TautPath| {
+        path.points
+            .iter()
+            .all(|&p| polyline_distance(&other.points, p) <= epsilon)
+    };
+    Ok(near
+        .iter()
+        .filter(|other| other.class != path.class && within(other))
+        .map(|other| {
+            hausdorff(
+                plane,
+                dense,
+                &densify(plane, &other.points, step),
+                Equivalence::Symmetric,
+                epsilon * (1.0 + 1e-9),
+            )
+        })
+        .filter(|&d| d <= epsilon)
+        .fold(f64::INFINITY, f64::min))
 }
 
 fn plane_of(scene: &Scene) -> Plane {

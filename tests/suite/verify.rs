@@ -193,3 +193,58 @@ fn verify_command_exit_codes() {
     ]);
     assert_eq!(o.status.code(), Some(3));
 }
+
+/// Which taut paths are required is the scene's, not the run's: a path that winds once
+/// round a polygon has a sibling winding twice (within ε of it: the same points), longer
+/// than every mode of a short run, and is not required whatever the run reports. (A
+/// random world of `bench recall`, `recall-1-44`, where the required set used to depend
+/// on the run's longest mode.)
+#[test]
+fn isolation_does_not_depend_on_the_run() {
+    let text = r#"
+        name = "loop-round-a-polygon"
+        [space]
+        kind = "plane"
+        bounds = [[0.0, 10.0], [0.0, 10.0]]
+        [[obstacles]]
+        polygon = [[3.0214, 0.4386], [3.3775, 1.5458], [3.2145, 1.9946], [2.1273, 2.3323], [1.9689, 1.7281], [2.3251, 0.7259]]
+        [[obstacles]]
+        polygon = [[7.2624, 7.8262], [5.9527, 8.8463], [5.524, 8.7209], [5.326, 7.214], [6.0256, 6.7605]]
+        [[obstacles]]
+        polygon = [[8.3373, 6.4094], [8.4365, 8.1479], [6.7089, 8.6407], [5.9184, 6.6192]]
+        [query]
+        start = [0.7251272677402368, 1.845740350445303]
+        goal = [9.24107720513183, 7.854166391920676]
+    "#;
+    let loaded = pathmodes::io::parse_problem(text, "loop.toml".as_ref()).unwrap();
+    let epsilon = loaded.problem.epsilon();
+    let mut set = loaded.problem.run(&RunOptions::default()).unwrap();
+    set.scene = Some(loaded.scene.clone());
+    let required = |set: &ModeSet| -> Vec<(f64, bool)> {
+        let report = verify(set, &loaded.scene, epsilon).unwrap();
+        let shortest = report.truth[0].length;
+        report
+            .truth
+            .iter()
+            .filter(|t| t.length <= 1.5 * shortest)
+            .map(|t| (t.length, t.required))
+            .collect()
+    };
+    // No mode at all (the enumeration reaches 1.5 × the shortest only), and a mode three
+    // times as long as the shortest (it reaches far beyond): the same verdicts.
+    let mut none = set.clone();
+    none.modes.clear();
+    let mut long = set.clone();
+    let mut far = set.modes[0].clone();
+    far.cost *= 3.0;
+    long.modes.push(far);
+    let (a, b) = (required(&none), required(&long));
+    assert_eq!(a, b);
+    // The loop (15.84) is among them and not required; the four direct classes are.
+    assert_eq!(a.len(), 5, "{a:?}");
+    assert_eq!(a.iter().filter(|(_, r)| *r).count(), 4, "{a:?}");
+    assert!(
+        a.iter().any(|&(l, r)| (l - 15.838).abs() < 1e-3 && !r),
+        "{a:?}"
+    );
+}

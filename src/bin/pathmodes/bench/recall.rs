@@ -198,8 +198,8 @@ fn measure(worlds: &[RecallWorld], args: &BenchRecallArgs, quiet: bool) -> anyho
             records[*w].runs.push(record);
         }
     }
-    // The required set is the ground truth's (each run reports it: the same for every
-    // run of a world unless a very long mode widened the enumeration).
+    // The required set is the ground truth's: each run reports it, the same for every
+    // run of a world (`verify` judges isolation within a bound of the scene's own).
     for (w, r) in jobs.iter().map(|(w, _)| *w).zip(&lengths) {
         if let Some(l) = r
             && l.len() >= records[w].required_lengths.len()
