@@ -86,6 +86,33 @@ fn time_limit_stops_a_run_and_says_so() {
 }
 
 #[test]
+fn planner_keys_set_from_the_command_line() {
+    let out = temp("planner.json");
+    let o = pathmodes(&[
+        "run",
+        "worlds/plane-two-discs.toml",
+        "--planner",
+        "max_failures=50",
+        "--planner",
+        "delta_fraction = 0.2",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["scene"]["params"]["max_failures"], 50);
+    assert_eq!(v["scene"]["params"]["delta_fraction"], 0.2);
+    // An unknown key, a value of the wrong type, no `=`: exit code 3, naming the setting.
+    for bad in ["max_failure=50", "max_failures=\"many\"", "max_failures"] {
+        let o = pathmodes(&["run", "worlds/plane-two-discs.toml", "--planner", bad]);
+        assert_eq!(o.status.code(), Some(3), "{bad}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("--planner"), "{bad}: {err}");
+    }
+}
+
+#[test]
 fn bad_input_gets_a_message_and_exit_code_3() {
     let file = temp("bad.toml");
     std::fs::write(

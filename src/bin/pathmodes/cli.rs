@@ -60,6 +60,10 @@ pub struct RunArgs {
     /// file's `planner.max_cost_ratio`).
     #[arg(long)]
     pub max_cost_ratio: Option<f64>,
+    /// Set any `[planner]` key, as in a problem file: `--planner delta_fraction=0.2`
+    /// (repeatable; the value is TOML; applied after the file's and before the flags above).
+    #[arg(long, value_name = "KEY=VALUE")]
+    pub planner: Vec<String>,
     /// Write the result as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,

@@ -36,6 +36,7 @@ fn run_loaded(
         eprintln!("warning: {w}");
     }
     let params = loaded.problem.params_mut();
+    set_planner_keys(params, &args.planner)?;
     if let Some(seed) = args.seed {
         params.seed = seed;
     }
@@ -147,6 +148,7 @@ pub fn demo(quiet: bool) -> anyhow::Result<()> {
         seed: None,
         time_limit: None,
         max_cost_ratio: None,
+        planner: Vec::new(),
         json: None,
         mcap: None,
         mcap_profile: McapProfile::default(),
@@ -164,4 +166,39 @@ pub fn demo(quiet: bool) -> anyhow::Result<()> {
     // Also after an interrupted run: the picture holds the modes found so far.
     println!("\npicture of the modes written to {DEMO_PICTURE} (in the current folder)");
     outcome(&set, max_failures, None)
+}
+
+/// Apply `KEY=VALUE` settings (`--planner`) to `params`, each as the problem file's
+/// `[planner]` table would give it: an unknown key or a wrong type is an error naming it.
+pub(crate) fn set_planner_keys(
+    params: &mut pathmodes::problem::PlannerParams,
+    settings: &[String],
+) -> anyhow::Result<()> {
+    if settings.is_empty() {
+        return Ok(());
+    }
+    let mut table = toml::Table::try_from(&*params).context("the planner parameters as TOML")?;
+    for setting in settings {
+        let Some((key, value)) = setting.split_once('=') else {
+            return Err(pathmodes::Error::InvalidProblem {
+                message: format!("--planner {setting:?}: expected KEY=VALUE"),
+            }
+            .into());
+        };
+        let parsed: toml::Table =
+            toml::from_str(&format!("value = {}", value.trim())).map_err(|e| {
+                pathmodes::Error::InvalidProblem {
+                    message: format!("--planner {setting:?}: the value is not TOML: {e}"),
+                }
+            })?;
+        if let Some(value) = parsed.get("value") {
+            table.insert(key.trim().to_string(), value.clone());
+        }
+    }
+    *params = table
+        .try_into()
+        .map_err(|e| pathmodes::Error::InvalidProblem {
+            message: format!("--planner {}: {e}", settings.join(" ")),
+        })?;
+    Ok(())
 }
