@@ -141,14 +141,14 @@ fn compass<S: StateSpace>(
             };
             if space.satisfies_bounds(&moved)
                 && improves(bend(&moved), bend(&v))
+                && problem.check_motion(&a, &moved)
+                && problem.check_motion(&moved, &b)
                 && within_deviation(
                     problem,
                     &[a.clone(), v.clone(), b.clone()],
                     &[a.clone(), moved.clone(), b.clone()],
                     max_deviation,
                 )
-                && problem.check_motion(&a, &moved)
-                && problem.check_motion(&moved, &b)
             {
                 path[i] = moved;
                 moves += 1;

@@ -68,14 +68,16 @@ pub fn cut_corners<S: StateSpace>(
             if !improves(new, old) || old - new <= min_gain {
                 break; // smaller cuts gain even less
             }
-            if within_deviation(
-                problem,
-                &[a.clone(), v.clone(), b.clone()],
-                &[a.clone(), p.clone(), q.clone(), b.clone()],
-                max_deviation,
-            ) && problem.check_motion(&p, &q)
+            // Motion checks first: see the smoothing pass.
+            if problem.check_motion(&p, &q)
                 && problem.check_motion(a, &p)
                 && problem.check_motion(&q, b)
+                && within_deviation(
+                    problem,
+                    &[a.clone(), v.clone(), b.clone()],
+                    &[a.clone(), p.clone(), q.clone(), b.clone()],
+                    max_deviation,
+                )
             {
                 found = Some((p, q));
                 break;

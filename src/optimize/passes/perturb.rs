@@ -75,15 +75,16 @@ pub fn perturb<S: StateSpace>(
         let (a, v, b) = (&path[i - 1], &path[i], &path[i + 1]);
         let old = space.distance(a, v) + space.distance(v, b);
         let new = space.distance(a, &candidate) + space.distance(&candidate, b);
+        // Motion checks first: see the smoothing pass.
         if improves(new, old)
+            && problem.check_motion(a, &candidate)
+            && problem.check_motion(&candidate, b)
             && within_deviation(
                 problem,
                 &[a.clone(), v.clone(), b.clone()],
                 &[a.clone(), candidate.clone(), b.clone()],
                 max_deviation,
             )
-            && problem.check_motion(a, &candidate)
-            && problem.check_motion(&candidate, b)
         {
             path[i] = candidate;
             kept += 1;

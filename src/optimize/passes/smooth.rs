@@ -58,15 +58,17 @@ pub fn smooth<S: StateSpace>(
             for _ in 0..=halvings {
                 let s = space.interpolate(v, &mid, t);
                 let new = space.distance(a, &s) + space.distance(&s, b);
+                // Motion checks before the locality test: the same verdict, and far
+                // cheaper for arms (the test runs forward kinematics on a dense path).
                 if improves(new, old)
+                    && problem.check_motion(a, &s)
+                    && problem.check_motion(&s, b)
                     && within_deviation(
                         problem,
                         &[a.clone(), v.clone(), b.clone()],
                         &[a.clone(), s.clone(), b.clone()],
                         max_deviation,
                     )
-                    && problem.check_motion(a, &s)
-                    && problem.check_motion(&s, b)
                 {
                     found = Some(s);
                     break;
