@@ -59,13 +59,27 @@ pub fn tauten<S: StateSpace>(
     let extent = problem.space.maximum_extent();
     let original = problem.path_cost(path);
     let mut out = path.to_vec();
+    // Run slides first, on the path as it comes (subdivided): a straight stretch pressed
+    // along a face (through a window, against its side) has no vertex where the contact
+    // begins, so once the straight vertices are dropped, no move of the bend before it
+    // can turn it without cutting into the face; on the subdivided path a run ending
+    // there can.
+    let mut step = FIRST_STEP * extent;
+    while step >= LAST_STEP * extent {
+        let mut sweeps = 0;
+        while sweeps < MAX_SLIDE_SWEEPS && slide_runs(problem, &mut out, step, max_deviation) > 0 {
+            sweeps += 1;
+        }
+        step *= 0.5;
+    }
     drop_straight(problem, &mut out);
     let mut step = FIRST_STEP * extent;
     for _ in 0..MAX_ROUNDS {
         let before = problem.path_cost(&out);
         reduce(problem, &mut out, max_deviation);
         smooth(problem, &mut out, 4, 8, max_deviation);
-        let slid = compass(problem, &mut out, step, max_deviation);
+        let slid = compass(problem, &mut out, step, max_deviation)
+            + slide_runs(problem, &mut out, step, max_deviation);
         cut_corners(
             problem,
             &mut out,
@@ -96,6 +110,9 @@ pub fn tauten<S: StateSpace>(
 /// in which none succeeded, and stop below [`LAST_STEP`].
 const FIRST_STEP: f64 = 0.02;
 const LAST_STEP: f64 = 1e-5;
+
+/// Sweeps of [`slide_runs`] at most per step size, before the rounds.
+const MAX_SLIDE_SWEEPS: usize = 20;
 
 /// One sweep of compass moves: each bend vertex, in turn, tries a step of about `step`
 /// (in the space's metric) along each of its coordinates, both ways, and keeps each move
@@ -154,6 +171,87 @@ fn compass<S: StateSpace>(
                 moves += 1;
             }
         }
+    }
+    moves
+}
+
+/// One sweep of run slides: each run of 2, 4, 8, … consecutive inner vertices (runs
+/// overlapping by half their length) tries a translation by about `step` along each
+/// coordinate, both ways, and keeps each one that shortens the run's two end segments and
+/// leaves the path valid and within `max_deviation`. Some paths are shortened only by
+/// moving many vertices together: in `r3-walls-gaps`, a path over the gap above the first
+/// wall and on through a window of the second, pressed against that window's side along
+/// its whole depth, shortens by sliding its crossing of the gap along the wall's top
+/// toward the window, but each vertex moved alone bends the path against its close
+/// neighbours or pushes the stretch through the window into its side. With single-vertex
+/// moves only, such modes stopped 1.4 to 6.3 % above their class's optimum, beside the
+/// taut mode of the same class (13 or 14 modes for 12 classes in 5 seeds of 10). A run
+/// moves as a whole, its inner segments unchanged. Returns the number of moves.
+fn slide_runs<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    step: f64,
+    max_deviation: f64,
+) -> usize {
+    let space = &problem.space;
+    let inner = path.len().saturating_sub(2);
+    let mut moves = 0;
+    let mut length = 2;
+    while length <= inner {
+        let stride = (length / 2).max(1);
+        let mut first = 1;
+        while first + length <= inner + 1 {
+            let last = first + length - 1;
+            let (a, b) = (path[first - 1].clone(), path[last + 1].clone());
+            let ends = |run: &[S::State]| {
+                space.distance(&a, &run[0]) + space.distance(&run[run.len() - 1], &b)
+            };
+            let dimension = space.coordinates(&path[first]).len();
+            for k in 0..2 * dimension {
+                let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+                let run = &path[first..=last];
+                // Each vertex moves by `step` in the metric, measured at the vertex by a
+                // probe step as in `compass`.
+                let moved: Option<Vec<S::State>> = run
+                    .iter()
+                    .map(|v| {
+                        let base = space.coordinates(v);
+                        let probe = 1e-3 * step;
+                        let mut c = base.clone();
+                        c[k / 2] += probe;
+                        let scale = space.distance(v, &space.state_from_coordinates(&c).ok()?);
+                        if !(scale.is_finite() && scale > 0.0) {
+                            return None;
+                        }
+                        let mut c = base;
+                        c[k / 2] += sign * step * probe / scale;
+                        let moved = space.state_from_coordinates(&c).ok()?;
+                        space.satisfies_bounds(&moved).then_some(moved)
+                    })
+                    .collect();
+                let Some(moved) = moved else {
+                    continue;
+                };
+                if !improves(ends(&moved), ends(run)) {
+                    continue;
+                }
+                let with_ends = |run: &[S::State]| {
+                    let mut piece = vec![a.clone()];
+                    piece.extend_from_slice(run);
+                    piece.push(b.clone());
+                    piece
+                };
+                let (old, new) = (with_ends(run), with_ends(&moved));
+                if within_deviation(problem, &old, &new, max_deviation)
+                    && new.windows(2).all(|w| problem.check_motion(&w[0], &w[1]))
+                {
+                    path[first..=last].clone_from_slice(&moved);
+                    moves += 1;
+                }
+            }
+            first += stride;
+        }
+        length *= 2;
     }
     moves
 }

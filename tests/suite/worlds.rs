@@ -51,14 +51,32 @@ fn every_world_finds_its_expected_modes() {
 fn two_walls_modes_pass_through_windows() {
     // The box's smallest half-width, 0.1 m, in any orientation: the optimum of a point
     // with that clearance is a lower bound of the body's.
-    one_taut_mode_per_window_pair("worlds/se3-two-walls.toml", 0.1);
+    one_taut_mode_per_opening_pair("worlds/se3-two-walls.toml", &walls(false), 0.1, &[1]);
 }
 
 /// `r3-two-walls` (the same walls, a ball in the translation-only space): one mode per
 /// window pair, each within 2 % of the pair's optimum.
 #[test]
 fn r3_two_walls_modes_pass_through_windows() {
-    one_taut_mode_per_window_pair("worlds/r3-two-walls.toml", 0.15); // the ball's radius
+    // The ball's radius.
+    one_taut_mode_per_opening_pair("worlds/r3-two-walls.toml", &walls(false), 0.15, &[1]);
+}
+
+/// `r3-walls-gaps` (the two walls 3.5 m high under a 4.5 m ceiling): every mode passes
+/// each wall through one of its openings, the windows or the gap above the wall, one
+/// mode per opening pair (3 × 4 = 12), each within 2 % of the pair's optimum.
+#[test]
+fn r3_walls_gaps_modes_pass_through_openings() {
+    one_taut_mode_per_opening_pair("worlds/r3-walls-gaps.toml", &walls(true), 0.15, &[1, 2]);
+}
+
+/// `se3-walls-gaps` (the box among the walls with gaps): one mode per opening pair, each
+/// within 2 % of the pair's optimum for a point with the box's smallest half-width.
+/// Seed 1 only (a run takes several seconds; seed 2's count is checked by
+/// `every_world_finds_its_expected_modes`).
+#[test]
+fn se3_walls_gaps_modes_pass_through_openings() {
+    one_taut_mode_per_opening_pair("worlds/se3-walls-gaps.toml", &walls(true), 0.1, &[1]);
 }
 
 /// `r3-two-walls` scaled ×3 (a 30 × 18 × 9 m room, 3 m windows, a 0.45 m ball) without
@@ -123,52 +141,90 @@ fn scale_lengths(table: &mut toml::Table, factor: f64) {
     }
 }
 
-/// The walls' x, the (y, z) centres of their 1 × 1 m windows, their thickness.
-const WALLS: [(f64, &[[f64; 2]]); 2] = [
-    (3.5, &[[1.5, 1.0], [4.5, 2.0]]),
-    (6.5, &[[1.0, 2.0], [3.0, 1.0], [5.0, 2.0]]),
-];
+/// A wall of the walls worlds (x = 3.5 and 6.5, 0.3 m thick, across the room's width
+/// of 6 m): its x and its openings, each a rectangle `[y_min, y_max, z_min, z_max]` of
+/// the wall's plane that a path may cross.
+struct Wall {
+    x: f64,
+    openings: Vec<[f64; 4]>,
+}
+
 const WALL_THICKNESS: f64 = 0.3;
 
-/// Checks that the six window pairs are taken by one mode each, at most 2 % above
-/// the pair's optimum for a point `clearance` away from the walls
-/// ([`window_pair_optimum`]).
-fn one_taut_mode_per_window_pair(world: &str, clearance: f64) {
-    let modes = window_pairs(world);
-    let pairs: std::collections::BTreeSet<(usize, usize)> = modes.iter().map(|m| m.0).collect();
-    assert_eq!(pairs.len(), 6, "{world}: window pairs {modes:?}");
-    assert_eq!(modes.len(), 6, "{world}: one mode per pair: {modes:?}");
-    for ((first, second), cost) in &modes {
-        let best = window_pair_optimum(*first, *second, clearance);
-        assert!(
-            *cost <= 1.02 * best,
-            "{world}: windows ({first}, {second}) cost {cost}, optimum {best}"
+/// The two walls of the walls worlds: their 1 × 1 m windows (centred at (y, z) =
+/// (1.5, 1.0) and (4.5, 2.0) in the first, (1.0, 2.0), (3.0, 1.0) and (5.0, 2.0) in the
+/// second) and, with `gaps` (the walls-gaps worlds: walls 3.5 m high under a 4.5 m
+/// ceiling), the gap above each wall, the whole width of the room, as its last opening.
+fn walls(gaps: bool) -> [Wall; 2] {
+    let window = |[y, z]: [f64; 2]| [y - 0.5, y + 0.5, z - 0.5, z + 0.5];
+    let wall = |x: f64, centres: &[[f64; 2]]| {
+        let mut openings: Vec<[f64; 4]> = centres.iter().map(|&c| window(c)).collect();
+        if gaps {
+            openings.push([0.0, 6.0, 3.5, 4.5]);
+        }
+        Wall { x, openings }
+    };
+    [
+        wall(3.5, &[[1.5, 1.0], [4.5, 2.0]]),
+        wall(6.5, &[[1.0, 2.0], [3.0, 1.0], [5.0, 2.0]]),
+    ]
+}
+
+/// Checks, for each of `seeds`, that every pair of openings (one in each wall) is taken
+/// by one mode, at most 2 % above the pair's optimum for a point `clearance` away from
+/// the walls ([`opening_pair_optimum`]).
+fn one_taut_mode_per_opening_pair(world: &str, walls: &[Wall; 2], clearance: f64, seeds: &[u64]) {
+    let pairs = walls[0].openings.len() * walls[1].openings.len();
+    for &seed in seeds {
+        let modes = opening_pairs(world, walls, seed);
+        let taken: std::collections::BTreeSet<(usize, usize)> = modes.iter().map(|m| m.0).collect();
+        assert_eq!(
+            taken.len(),
+            pairs,
+            "{world} seed {seed}: opening pairs {modes:?}"
         );
+        assert_eq!(
+            modes.len(),
+            pairs,
+            "{world} seed {seed}: one mode per pair: {modes:?}"
+        );
+        for ((first, second), cost) in &modes {
+            let best = opening_pair_optimum(walls, *first, *second, clearance);
+            assert!(
+                *cost <= 1.02 * best,
+                "{world} seed {seed}: openings ({first}, {second}) cost {cost}, optimum {best}"
+            );
+        }
     }
 }
 
 /// The shortest path for a point from start (1, 3, 1.5) to goal (9, 3, 1.5) through the
-/// given windows, each shrunk by `clearance` and crossed as a straight tunnel through its
-/// wall: a convex problem (the sum of the segment lengths between points on the
-/// tunnels' four end rectangles), solved by coordinate descent with golden-section
-/// searches, independently of the planner. The tunnel ignores the rounding of a body's
-/// clearance at the window's edges, so this is an upper bound of the true optimum, within
-/// about a millimetre of it here.
-fn window_pair_optimum(first: usize, second: usize, clearance: f64) -> f64 {
+/// given openings of the two walls, each opening shrunk by `clearance` on every side and
+/// crossed as a straight tunnel through its wall: a convex problem (the sum of the
+/// segment lengths between points on the tunnels' four end rectangles), solved by
+/// coordinate descent with golden-section searches, independently of the planner. The
+/// tunnel ignores the rounding of a body's clearance at the opening's edges, so this is
+/// an upper bound of the true optimum, within about a millimetre of it here (a gap's
+/// shrunk sides and top are far from its optimum, which runs over the wall).
+fn opening_pair_optimum(walls: &[Wall; 2], first: usize, second: usize, clearance: f64) -> f64 {
     let (start, goal) = ([1.0, 3.0, 1.5], [9.0, 3.0, 1.5]);
-    let centres = [WALLS[0].1[first], WALLS[1].1[second]];
+    let openings = [walls[0].openings[first], walls[1].openings[second]];
     let half = 0.5 * WALL_THICKNESS;
     let xs = [
-        WALLS[0].0 - half,
-        WALLS[0].0 + half,
-        WALLS[1].0 - half,
-        WALLS[1].0 + half,
+        walls[0].x - half,
+        walls[0].x + half,
+        walls[1].x - half,
+        walls[1].x + half,
     ];
     let boxes: Vec<[f64; 4]> = (0..4)
         .map(|i| {
-            let [y, z] = centres[i / 2];
-            let r = 0.5 - clearance;
-            [y - r, y + r, z - r, z + r]
+            let [y0, y1, z0, z1] = openings[i / 2];
+            [
+                y0 + clearance,
+                y1 - clearance,
+                z0 + clearance,
+                z1 - clearance,
+            ]
         })
         .collect();
     let mut yz: Vec<[f64; 2]> = boxes
@@ -211,6 +267,23 @@ fn window_pair_optimum(first: usize, second: usize, clearance: f64) -> f64 {
     length(&yz)
 }
 
+/// The optimum of [`opening_pair_optimum`] is that of a known path: with windows only and
+/// no clearance, the cheapest pair of `r3-two-walls`; with a gap, a detour over the
+/// walls whose tunnels end at (3.35 and 3.65, 3, 3.5) and (6.35 and 6.65, 3, 3.5), the
+/// straight line in y being the shortest.
+#[test]
+fn opening_pair_optimum_matches_a_hand_computed_path() {
+    let walls = walls(true);
+    let over = |x0: f64, z0: f64, x1: f64, z1: f64| ((x1 - x0).powi(2) + (z1 - z0).powi(2)).sqrt();
+    let gaps = 2.0 * over(1.0, 1.5, 3.35, 3.5) + 0.3 + 2.7 + 0.3;
+    let computed = opening_pair_optimum(&walls, 2, 3, 0.0);
+    assert!((computed - gaps).abs() < 1e-6, "{computed} against {gaps}");
+    // A window pair is dearer than the straight line and cheaper than the detour over
+    // both walls here.
+    let window = opening_pair_optimum(&walls, 1, 1, 0.0);
+    assert!(window > 8.0 && window < gaps, "{window}");
+}
+
 /// `arm-elbow-wall`: the two modes pass the wall with the elbow on opposite sides of the
 /// line from the shoulder to the tool, each on one side all the way, while the tool goes
 /// the same way (its two paths closer than ε).
@@ -251,38 +324,41 @@ fn dist(p: &[f64; 3], q: &[f64; 3]) -> f64 {
     ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
 }
 
-/// The (first wall, second wall) windows each mode of a two-walls world passes through
-/// (panicking when a mode crosses a wall outside its windows) with the mode's cost in
-/// metres of its positions.
-fn window_pairs(world: &str) -> Vec<((usize, usize), f64)> {
+/// The (first wall, second wall) openings each mode of a walls world passes through
+/// (panicking when a mode crosses a wall outside its openings, or more than once) with
+/// the mode's cost in metres of its positions, for `seed`.
+fn opening_pairs(world: &str, walls: &[Wall; 2], seed: u64) -> Vec<((usize, usize), f64)> {
     let file = common::root().join(world);
-    let problem = load_problem(&file).unwrap().problem;
+    let mut problem = load_problem(&file).unwrap().problem;
+    problem.params_mut().seed = seed;
     let set = problem.run(&RunOptions::default()).unwrap();
     let mut modes = Vec::new();
     for (k, mode) in set.modes.iter().enumerate() {
-        let windows: Vec<usize> = WALLS
+        let openings: Vec<usize> = walls
             .iter()
-            .map(|(x, centres)| {
-                let crossing = mode
+            .map(|wall| {
+                let x = wall.x;
+                let crossings: Vec<[f64; 2]> = mode
                     .states
                     .windows(2)
-                    .find_map(|w| {
+                    .filter_map(|w| {
                         let (a, b) = (&w[0], &w[1]);
                         ((a[0] - x) * (b[0] - x) <= 0.0 && a[0] != b[0]).then(|| {
                             let t = (x - a[0]) / (b[0] - a[0]);
                             [a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])]
                         })
                     })
-                    .unwrap_or_else(|| {
-                        panic!("{world}: mode {k} does not cross the wall at x = {x}")
-                    });
-                centres
+                    .collect();
+                let [crossing] = crossings[..] else {
+                    panic!("{world}: mode {k} crosses the wall at x = {x} at {crossings:?}")
+                };
+                wall.openings
                     .iter()
-                    .position(|c| {
-                        (crossing[0] - c[0]).abs() <= 0.5 && (crossing[1] - c[1]).abs() <= 0.5
+                    .position(|&[y0, y1, z0, z1]| {
+                        (y0..=y1).contains(&crossing[0]) && (z0..=z1).contains(&crossing[1])
                     })
                     .unwrap_or_else(|| {
-                        panic!("{world}: mode {k} crosses x = {x} at {crossing:?}, in no window")
+                        panic!("{world}: mode {k} crosses x = {x} at {crossing:?}, in no opening")
                     })
             })
             .collect();
@@ -296,7 +372,7 @@ fn window_pairs(world: &str) -> Vec<((usize, usize), f64)> {
                     .sqrt()
             })
             .sum();
-        modes.push(((windows[0], windows[1]), length));
+        modes.push(((openings[0], openings[1]), length));
     }
     modes
 }
