@@ -242,8 +242,9 @@ fn slide_runs<S: StateSpace>(
                     piece
                 };
                 let (old, new) = (with_ends(run), with_ends(&moved));
-                if within_deviation(problem, &old, &new, max_deviation)
-                    && new.windows(2).all(|w| problem.check_motion(&w[0], &w[1]))
+                // Motion checks first: see the smoothing pass.
+                if new.windows(2).all(|w| problem.check_motion(&w[0], &w[1]))
+                    && within_deviation(problem, &old, &new, max_deviation)
                 {
                     path[first..=last].clone_from_slice(&moved);
                     moves += 1;
