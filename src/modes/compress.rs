@@ -345,6 +345,7 @@ impl Compression {
             joint_names: None,
             first_path_s: None,
             classes: None,
+            collision: None,
         }
     }
 }

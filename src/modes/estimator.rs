@@ -122,6 +122,10 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
 
     /// Run until converged, the time limit, the iteration cap or an interrupt (or the
     /// condition of [`Estimator::with_stop`]): until [`Estimator::stop_condition`] fires.
+    /// When the problem has a certifier ([`Problem::with_collision_models`]), the modes
+    /// are then certified on it ([`certify_modes`](super::certify_modes)): repaired or
+    /// dropped where they collide there, the run's
+    /// [`collision`](super::Estimate::collision) saying what was done.
     pub fn run(&self) -> Estimate<S> {
         let problem = self.problem;
         let params = &problem.params;
@@ -271,6 +275,12 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             }
         };
         let mut modes = database.into_modes();
+        // The run's time is the estimator's (what its time limit bounds); certification
+        // reports its own.
+        let time_s = started.elapsed().as_secs_f64();
+        // Search on one model, return only what the certifying model passes (repaired
+        // where it must be); before the cost ratio, which is of certified costs.
+        let collision = super::certify_modes(problem, &*self.optimizer, &mut modes);
         if let (Some(ratio), Some(best)) = (params.max_cost_ratio, modes.first()) {
             let bound = ratio * best.cost;
             modes.retain(|m| m.cost <= bound);
@@ -278,10 +288,11 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         Estimate {
             modes,
             termination,
-            time_s: started.elapsed().as_secs_f64(),
+            time_s,
             roadmap: roadmap.stats(),
             iterations,
             first_path_s,
+            collision,
         }
     }
 }

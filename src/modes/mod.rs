@@ -1,5 +1,6 @@
 //! The mode database, path equivalence, and the estimator loop with its stop conditions.
 
+mod certify;
 mod classes;
 mod compress;
 mod database;
@@ -18,6 +19,7 @@ pub use crate::distance::{
     Equivalence, densify, directed_hausdorff, frechet_upper_bound, hausdorff,
 };
 pub(crate) use crate::distance::{keypoint_tracks, tracks_hausdorff};
+pub use certify::{CollisionCheck, certify_modes, first_collision, repair};
 pub use classes::Classes;
 pub use compress::{CompressOptions, Compression, InvalidPath, compress};
 pub use database::{ModeDatabase, Optimized, same_mode};

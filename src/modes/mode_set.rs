@@ -105,6 +105,10 @@ pub struct ModeSet {
     /// [`label_modes`](crate::homotopy::label_modes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub classes: Option<super::Classes>,
+    /// For problems that name their collision models (arms): which searched, which
+    /// certified the modes, and what certification repaired or dropped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision: Option<super::CollisionCheck>,
 }
 
 /// The full result of a run, with the modes' paths in the space's own state type.
@@ -121,6 +125,9 @@ pub struct Estimate<S: StateSpace> {
     pub iterations: u64,
     /// Seconds to the first valid start→goal path (seed planner or roadmap), if any.
     pub first_path_s: Option<f64>,
+    /// The collision models and the certification of the modes (see
+    /// [`certify_modes`](super::certify_modes)); `None` when the problem names none.
+    pub collision: Option<super::CollisionCheck>,
 }
 
 impl<S: StateSpace> Estimate<S> {
@@ -158,6 +165,7 @@ impl<S: StateSpace> Estimate<S> {
             scene: None,
             joint_names: None,
             classes: None,
+            collision: self.collision.clone(),
         }
     }
 }

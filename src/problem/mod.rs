@@ -1,9 +1,11 @@
 //! A planning problem: a space, a validity checker, start, goal and parameters.
 
+mod collision_models;
 mod params;
 mod planning_problem;
 mod seed_planner;
 
+pub use collision_models::{Certifier, CollisionModels};
 pub use params::{ModeDistance, MotionCheck, PlannerParams};
 pub use planning_problem::{Path, Problem};
 pub use seed_planner::SeedPlanner;

@@ -1,6 +1,6 @@
 //! [`Problem`]: everything the estimator needs, checked once at construction.
 
-use super::{ModeDistance, PlannerParams};
+use super::{CollisionModels, ModeDistance, PlannerParams};
 use crate::error::{Error, Result};
 use crate::space::{StateSpace, Tolerance};
 use crate::validity::{MotionValidator, MotionValidity, StateValidity};
@@ -45,6 +45,10 @@ pub struct Problem<S: StateSpace> {
     pub goal: S::State,
     /// Estimator parameters.
     pub params: PlannerParams,
+    /// Which collision model the checker above is, and which certifies the returned
+    /// modes ([`Problem::with_collision_models`]); `None` for problems that do not say
+    /// (every space but an arm's).
+    pub collision: Option<Arc<CollisionModels<S>>>,
 }
 
 impl<S: StateSpace> Problem<S> {
@@ -68,6 +72,7 @@ impl<S: StateSpace> Problem<S> {
             start,
             goal,
             params,
+            collision: None,
         };
         problem.check_query()?;
         Ok(problem)

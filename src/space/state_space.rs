@@ -29,7 +29,10 @@ pub type PlannerRng = ChaCha8Rng;
 /// assert_eq!(plane.distance(&a, &b), 5.0);
 /// assert_eq!(plane.interpolate(&a, &b, 0.5), [1.5, 2.0]);
 /// ```
-pub trait StateSpace: Send + Sync {
+///
+/// A space is `Clone` (every space is a few bounds or a shared robot), so that a problem
+/// can be looked at under another checker (see `Problem::certifying`).
+pub trait StateSpace: Clone + Send + Sync {
     /// One state of the space.
     type State: Clone + std::fmt::Debug + PartialEq + Send + Sync;
 

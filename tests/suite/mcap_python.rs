@@ -165,6 +165,7 @@ fn python_reads_the_joint_trajectories_of_an_arm_result() {
         joint_names: Some(names.clone()),
         first_path_s: Some(0.01),
         classes: None,
+        collision: None,
     };
     let dir = common::scratch("mcap-python-arm");
     let file = dir.join("arm.mcap");

@@ -229,3 +229,92 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
         );
     }
 }
+
+/// The problem of one Panda MotionBenchMaker file pair for `robot`.
+fn panda_problem(robot: &ArmRobot, scenario: &str, index: u32) -> pathmodes::io::AnyProblem {
+    let dir = common::data(&format!("mbm/panda/{scenario}"));
+    let scene = dir.join(format!("scene{index:04}.yaml"));
+    let request = dir.join(format!("request{index:04}.yaml"));
+    robot
+        .moveit_problem(&scene, &request, None)
+        .unwrap()
+        .problem
+}
+
+/// Search on spheres, certify on meshes: with no model named, the Panda (which has a
+/// spherized URDF) searches on its spheres and every returned mode is free under
+/// `convex-parts` — checked here state by state and segment by segment with a checker of
+/// its own, built apart from the run's. In these bookshelf and table problems the sphere
+/// search's modes do touch the meshes (one in each was repaired when this was written),
+/// so the certification is what makes them pass.
+#[test]
+fn sphere_searched_panda_modes_are_free_on_the_meshes() {
+    use pathmodes::io::AnyProblem;
+    let files = RobotFiles::find_in(&common::data("robots/panda")).unwrap();
+    let robot = ArmRobot::load(&files, None).unwrap();
+    assert_eq!(robot.model_name(), "spheres");
+    assert_eq!(robot.certified_by(), Some("convex-parts"));
+    let meshes = ArmRobot::load(&files, Some("convex-parts")).unwrap();
+    assert_eq!(meshes.certified_by(), None);
+    let mut repaired = 0;
+    for (scenario, index) in [("bookshelf_small_panda", 1), ("table_under_pick_panda", 2)] {
+        let problem = panda_problem(&robot, scenario, index);
+        let mut params = problem.params().clone();
+        params.time_limit = Some(1.0);
+        let set = problem
+            .run(&pathmodes::pipeline::RunOptions {
+                params: Some(params),
+                ..Default::default()
+            })
+            .unwrap();
+        let collision = set
+            .collision
+            .as_ref()
+            .expect("an arm result says its models");
+        assert_eq!(collision.searched, "spheres");
+        assert_eq!(collision.certified.as_deref(), Some("convex-parts"));
+        repaired += collision.repaired;
+        assert!(!set.modes.is_empty(), "{scenario} {index}: no mode");
+        let AnyProblem::Arm(check) = panda_problem(&meshes, scenario, index) else {
+            panic!("not an arm problem");
+        };
+        for (k, mode) in set.modes.iter().enumerate() {
+            let states: Vec<_> = mode
+                .states
+                .iter()
+                .map(|c| check.space.state_from_coordinates(c).unwrap())
+                .collect();
+            assert!(
+                check.check_path(&states),
+                "{scenario} {index}: mode {k} collides with the meshes: {:?}",
+                pathmodes::modes::first_collision(&check, &states)
+            );
+        }
+    }
+    // The certification had something to do (else this test would show nothing).
+    assert!(repaired > 0, "no mode was repaired");
+}
+
+/// A named model keeps its meaning: the search and the returned modes are on it alone,
+/// and the result says nothing certified them.
+#[test]
+fn a_named_model_searches_and_returns_uncertified() {
+    let files = RobotFiles::find_in(&common::data("robots/panda")).unwrap();
+    let robot = ArmRobot::load(&files, Some("spheres")).unwrap();
+    assert_eq!(robot.certified_by(), None);
+    let problem = panda_problem(&robot, "table_pick_panda", 1);
+    let mut params = problem.params().clone();
+    params.time_limit = Some(0.3);
+    let set = problem
+        .run(&pathmodes::pipeline::RunOptions {
+            params: Some(params),
+            ..Default::default()
+        })
+        .unwrap();
+    let collision = set.collision.unwrap();
+    assert_eq!(
+        (collision.searched.as_str(), collision.certified),
+        ("spheres", None)
+    );
+    assert_eq!((collision.repaired, collision.dropped), (0, 0));
+}

@@ -39,6 +39,7 @@ fn klein_passes_the_sanity_checks() {
 }
 
 /// A torus that forgets the seam in `distance` (but not in `interpolate`).
+#[derive(Clone)]
 struct SeamlessTorus(Torus);
 
 impl StateSpace for SeamlessTorus {

@@ -46,9 +46,17 @@ impl ArmRobot {
         &self.robot
     }
 
-    /// The collision model's name (`"convex-parts"`, `"convex"`, `"exact"`, `"spheres"`).
+    /// The name of the collision model the search runs on (`"convex-parts"`,
+    /// `"convex"`, `"exact"`, `"spheres"`, `"spheres-scalar"`).
     pub fn model_name(&self) -> &'static str {
         self.model.name()
+    }
+
+    /// The model that certifies the returned modes: `Some("convex-parts")` when no model
+    /// was named and the robot has a spherized URDF (the search runs on its spheres),
+    /// else `None` (modes are returned as searched).
+    pub fn certified_by(&self) -> Option<&'static str> {
+        self.model.certified_by()
     }
 
     /// The planning group: the SRDF group `group`, or the list of joints `joints`, or
@@ -101,7 +109,7 @@ impl ArmRobot {
             urdf: Some(self.files.urdf.clone()),
             srdf: self.files.srdf.clone(),
             group: Some(group.name.clone()),
-            model: Some(self.model_name().into()),
+            model: self.model.explicit_name().map(Into::into),
             hold: query.held(&self.robot, &group),
             ..Default::default()
         };
@@ -137,36 +145,39 @@ impl ArmRobot {
         let space = self
             .model
             .space(&self.robot, group, query.template.clone())?;
-        let validity: ArmValidity = self.model.validity(&space, world)?;
         let start = space
             .state_from_coordinates(&query.start)
             .map_err(|e| e.of_state("start"))?;
         let goal = space
             .state_from_coordinates(&query.goal)
             .map_err(|e| e.of_state("goal"))?;
-        arm_problem(name, space, validity, start, goal, params)
+        arm_problem(name, &self.model, space, world, start, goal, params)
     }
 }
 
-/// The problem, its motions checked on the SIMD sphere path when its states are
-/// ([`RakeMotion`]; the same states at the same resolution as the default validator).
+/// The problem on `model` among `world`: its motions checked on the SIMD sphere path
+/// when its states are ([`RakeMotion`]; the same states at the same resolution as the
+/// default validator), and its collision models named, with the certifier of its modes
+/// when the model has one (segments at the problem's resolution).
 fn arm_problem(
     name: impl Into<String>,
+    model: &ArmModel,
     space: Arm,
-    validity: ArmValidity,
+    world: Arc<World>,
     start: Vec<f64>,
     goal: Vec<f64>,
     params: PlannerParams,
 ) -> Result<Problem<Arm>> {
+    let validity: ArmValidity = model.validity(&space, world.clone())?;
     let simd = validity.simd().cloned();
     let problem = Problem::new(name, space, validity, start, goal, params)?;
-    Ok(match simd {
-        Some(simd) => {
-            let resolution = problem.motion.resolution();
-            problem.with_motion(RakeMotion::new(simd, resolution))
-        }
+    let resolution = problem.motion.resolution();
+    let problem = match simd {
+        Some(simd) => problem.with_motion(RakeMotion::new(simd, resolution)),
         None => problem,
-    })
+    };
+    let certifier = model.certifier(&problem.space, world, resolution);
+    problem.with_collision_models(model.name(), certifier)
 }
 
 /// The scene of an arm problem (for results and viewers).
@@ -241,12 +252,19 @@ pub(super) fn build_arm(
     if let Some(links) = &file.planner.keypoints {
         space = space.with_keypoints(links)?;
     }
-    let validity = robot.model.validity(&space, world)?;
     let start = space
         .state_from_coordinates(&query.start)
         .map_err(|e| e.of_state("query.start"))?;
     let goal = space
         .state_from_coordinates(&query.goal)
         .map_err(|e| e.of_state("query.goal"))?;
-    arm_problem(file.name, space, validity, start, goal, file.planner)
+    arm_problem(
+        file.name,
+        &robot.model,
+        space,
+        world,
+        start,
+        goal,
+        file.planner,
+    )
 }

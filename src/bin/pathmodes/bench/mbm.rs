@@ -42,6 +42,10 @@ struct ProblemResult {
     /// Why the problem was not run (start or goal invalid).
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
+    /// Modes the certifying model found in collision and that were repaired on it.
+    repaired: usize,
+    /// Modes found in collision and dropped (not repaired, or repaired into a twin).
+    dropped: usize,
 }
 
 /// A summary over some problems (the JSON `summary` and `scenarios` entries). Times and
@@ -56,12 +60,19 @@ struct Summary {
     valid: usize,
     solved: usize,
     mean_time_s: f64,
+    /// Modes repaired by certification, over all problems.
+    repaired: usize,
+    /// Modes dropped by certification (not repairable, or merged), over all problems.
+    dropped: usize,
 }
 
 #[derive(Serialize)]
 struct Report {
     robot: String,
+    /// The model the search ran on.
     model: String,
+    /// The model the returned modes were certified on, if any.
+    certified: Option<String>,
     time_limit_s: f64,
     seed: u64,
     summary: Summary,
@@ -84,10 +95,14 @@ pub fn bench_mbm(args: BenchMbmArgs) -> anyhow::Result<()> {
         args.problems.display()
     );
     eprintln!(
-        "{} problems, robot {} ({} model), {} s each",
+        "{} problems, robot {} (searched on {}, {}), {} s each",
         problems.len(),
         files.urdf.display(),
         robot.model_name(),
+        robot.certified_by().map_or_else(
+            || "not certified".to_string(),
+            |m| format!("certified on {m}")
+        ),
         args.time_limit
     );
     let mut results = Vec::with_capacity(problems.len());
@@ -123,6 +138,7 @@ pub fn bench_mbm(args: BenchMbmArgs) -> anyhow::Result<()> {
     let report = Report {
         robot: files.urdf.display().to_string(),
         model: robot.model_name().to_string(),
+        certified: robot.certified_by().map(Into::into),
         time_limit_s: args.time_limit,
         seed: args.seed,
         summary: summarize(&results.iter().collect::<Vec<_>>()),
@@ -152,6 +168,8 @@ fn run_one(
         time_s: 0.0,
         termination: None,
         error: None,
+        repaired: 0,
+        dropped: 0,
     };
     let mut loaded = match robot.moveit_problem(&files.scene, &files.request, None) {
         Ok(loaded) => loaded,
@@ -187,6 +205,13 @@ fn run_one(
     result.modes = set.modes.len();
     result.time_s = set.time_s;
     result.termination = Some(set.termination.to_string());
+    if let Some(c) = &set.collision {
+        result.repaired = c.repaired;
+        result.dropped = c.dropped + c.merged;
+        for w in &c.warnings {
+            eprintln!("warning: {} {:04}: {w}", result.scenario, result.index);
+        }
+    }
     Ok(result)
 }
 
@@ -276,6 +301,8 @@ fn summarize(results: &[&ProblemResult]) -> Summary {
         } else {
             results.iter().map(|r| r.time_s).sum::<f64>() / n as f64
         },
+        repaired: results.iter().map(|r| r.repaired).sum(),
+        dropped: results.iter().map(|r| r.dropped).sum(),
     }
 }
 
@@ -290,7 +317,7 @@ fn quantile(sorted: &[f64], q: f64) -> Option<f64> {
 fn print_table(report: &Report) {
     let ms = |t: Option<f64>| t.map_or_else(|| "-".to_string(), |t| format!("{:.3}", t * 1e3));
     println!(
-        "{:<28} {:>8} {:>6} {:>8} {:>13} {:>13} {:>10} {:>10}",
+        "{:<28} {:>8} {:>6} {:>8} {:>13} {:>13} {:>10} {:>10} {:>8} {:>7}",
         "scenario",
         "problems",
         "valid",
@@ -298,7 +325,9 @@ fn print_table(report: &Report) {
         "median ms",
         "p95 ms",
         "mean modes",
-        "mean t (s)"
+        "mean t (s)",
+        "repaired",
+        "dropped"
     );
     let rows = report
         .scenarios
@@ -307,7 +336,7 @@ fn print_table(report: &Report) {
         .chain([("all", &report.summary)]);
     for (name, s) in rows {
         println!(
-            "{:<28} {:>8} {:>6} {:>7.1}% {:>13} {:>13} {:>10} {:>10.3}",
+            "{:<28} {:>8} {:>6} {:>7.1}% {:>13} {:>13} {:>10} {:>10.3} {:>8} {:>7}",
             name,
             s.problems,
             s.valid,
@@ -316,7 +345,9 @@ fn print_table(report: &Report) {
             ms(s.p95_first_path_s),
             s.mean_modes
                 .map_or_else(|| "-".to_string(), |m| format!("{m:.2}")),
-            s.mean_time_s
+            s.mean_time_s,
+            s.repaired,
+            s.dropped
         );
     }
 }

@@ -34,6 +34,10 @@ struct RunEntry {
     modes: usize,
     termination: String,
     time_s: f64,
+    /// Modes that certification repaired on the certifying model (arms).
+    repaired: usize,
+    /// Modes that certification dropped (not repairable, or merged into a twin).
+    dropped: usize,
 }
 
 /// One problem over all seeds (the JSON `problems` entries).
@@ -64,6 +68,10 @@ struct Summary {
     converged_runs: usize,
     runs: usize,
     median_time_s: Option<f64>,
+    /// Modes repaired by certification over all runs.
+    repaired: usize,
+    /// Modes dropped by certification over all runs.
+    dropped: usize,
 }
 
 #[derive(Serialize)]
@@ -192,7 +200,12 @@ fn run_seeds(
             modes: set.modes.len(),
             termination: set.termination.to_string(),
             time_s: set.time_s,
+            repaired: set.collision.as_ref().map_or(0, |c| c.repaired),
+            dropped: set.collision.as_ref().map_or(0, |c| c.dropped + c.merged),
         });
+        for w in set.collision.iter().flat_map(|c| &c.warnings) {
+            eprintln!("warning: {name} seed {seed}: {w}");
+        }
         for mode in &set.modes {
             let mut found = None;
             for (k, d) in distinct.iter().enumerate() {
@@ -272,19 +285,29 @@ fn summarize(entries: &[ProblemEntry], seeds: u64) -> Summary {
         converged_runs: entries.iter().map(|e| e.converged_runs).sum(),
         runs: entries.iter().map(|e| e.runs.len()).sum(),
         median_time_s: median(times),
+        repaired: entries
+            .iter()
+            .flat_map(|e| e.runs.iter().map(|r| r.repaired))
+            .sum(),
+        dropped: entries
+            .iter()
+            .flat_map(|e| e.runs.iter().map(|r| r.dropped))
+            .sum(),
     }
 }
 
 fn print_summary(s: &Summary) {
     println!(
-        "{} problems × {} seeds: {} distinct modes, stable share {}, {} of {} runs converged, median run {}",
+        "{} problems × {} seeds: {} distinct modes, stable share {}, {} of {} runs converged, median run {}; certification repaired {} and dropped {} modes",
         s.problems,
         s.seeds,
         s.modes,
         s.stable_share.map_or("-".into(), |v| format!("{v:.3}")),
         s.converged_runs,
         s.runs,
-        s.median_time_s.map_or("-".into(), |t| format!("{t:.2} s"))
+        s.median_time_s.map_or("-".into(), |t| format!("{t:.2} s")),
+        s.repaired,
+        s.dropped
     );
 }
 

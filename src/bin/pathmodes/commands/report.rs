@@ -1,6 +1,26 @@
 //! Printing a result as a table.
 
 use pathmodes::ModeSet;
+use pathmodes::modes::CollisionCheck;
+
+/// Which collision models searched and certified, and what certification did, e.g.
+/// `searched on spheres, certified on convex-parts: 1 repaired, 0 dropped`.
+pub fn collision_note(c: &CollisionCheck) -> String {
+    match &c.certified {
+        None => format!("searched on {}, not certified", c.searched),
+        Some(model) => format!(
+            "searched on {}, certified on {model}: {} repaired, {} dropped{}",
+            c.searched,
+            c.repaired,
+            c.dropped,
+            if c.merged > 0 {
+                format!(", {} merged", c.merged)
+            } else {
+                String::new()
+            }
+        ),
+    }
+}
 
 /// The modes as a table, and a summary line.
 pub fn print_mode_table(set: &ModeSet) {
@@ -20,7 +40,7 @@ pub fn print_mode_table(set: &ModeSet) {
     }
     let converged = set.modes.iter().filter(|m| m.converged).count();
     println!(
-        "{}: {} modes ({} converged) on the {} in {:.3} s; roadmap {} vertices, {} edges; stopped: {}",
+        "{}: {} modes ({} converged) on the {} in {:.3} s; roadmap {} vertices, {} edges; stopped: {}{}",
         set.problem,
         set.modes.len(),
         converged,
@@ -28,7 +48,10 @@ pub fn print_mode_table(set: &ModeSet) {
         set.time_s,
         set.roadmap.vertices,
         set.roadmap.edges,
-        set.termination
+        set.termination,
+        set.collision
+            .as_ref()
+            .map_or_else(String::new, |c| format!("; {}", collision_note(c)))
     );
     if let Some(c) = &set.classes {
         let shared: Vec<String> = c.shared.iter().map(|[i, j]| format!("{i}={j}")).collect();

@@ -55,6 +55,9 @@ fn run_loaded(
         &bars,
     )?;
     bars.finish();
+    for w in set.collision.iter().flat_map(|c| &c.warnings) {
+        eprintln!("warning: {w}");
+    }
     print_mode_table(&set);
     if let Some(out) = &args.json {
         let text = serde_json::to_string_pretty(&set).context("serializing the result")?;

@@ -86,6 +86,7 @@ pub fn parse_mcap(bytes: &[u8], origin: &Path) -> Result<McapContents> {
         joint_names: problem.joint_names,
         first_path_s: problem.first_path_s,
         classes: problem.classes,
+        collision: problem.collision,
     };
     Ok(McapContents {
         set,

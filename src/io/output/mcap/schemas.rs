@@ -26,9 +26,19 @@ pub const METADATA_NAME: &str = "pathmodes";
 /// The version of `pathmodes` written into every file.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
-/// The file-level metadata record of a result (`seed`, `version`, `problem`, `space`),
-/// named [`METADATA_NAME`], which both profiles write.
+/// The file-level metadata record of a result (`seed`, `version`, `problem`, `space`, and
+/// for arms `collision_searched` and `collision_certified`, `"none"` when nothing
+/// certified), named [`METADATA_NAME`], which both profiles write.
 pub(super) fn result_metadata(set: &crate::modes::ModeSet) -> mcap::records::Metadata {
+    let collision = set.collision.iter().flat_map(|c| {
+        [
+            ("collision_searched", c.searched.clone()),
+            (
+                "collision_certified",
+                c.certified.clone().unwrap_or_else(|| "none".into()),
+            ),
+        ]
+    });
     let metadata = [
         ("seed", set.seed.to_string()),
         ("version", VERSION.to_string()),
@@ -36,6 +46,7 @@ pub(super) fn result_metadata(set: &crate::modes::ModeSet) -> mcap::records::Met
         ("space", set.space.clone()),
     ]
     .into_iter()
+    .chain(collision)
     .map(|(k, v)| (k.to_string(), v))
     .collect();
     mcap::records::Metadata {
@@ -89,6 +100,10 @@ pub struct ProblemMessage {
     /// Distinct homotopy classes among the modes and the modes sharing one, where known.
     #[serde(default)]
     pub classes: Option<crate::modes::Classes>,
+    /// For arms: the collision models that searched and certified, and what
+    /// certification repaired or dropped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision: Option<crate::modes::CollisionCheck>,
 }
 
 /// One `/pathmodes/modes` message.

@@ -148,6 +148,7 @@ fn mcap_bytes(set: &ModeSet) -> std::result::Result<Vec<u8>, String> {
         scene: set.scene.clone(),
         first_path_s: set.first_path_s,
         classes: set.classes.clone(),
+        collision: set.collision.clone(),
     };
     write(&mut w, problem_channel, 0, &to_json(&problem)?)?;
     for (id, mode) in set.modes.iter().enumerate() {
