@@ -145,7 +145,9 @@ impl Problem {
     /// --request REQUEST [--group G] [--model M]`: the robot's URDF (and SRDF), a planning
     /// scene (obstacles) and a motion-plan request (start joint state, goal joint
     /// constraints). Joints outside the planning group are held at the request's values.
-    /// `model` is the collision model: "convex-parts" (default), "convex", "exact" or "spheres".
+    /// `model` is the collision model: "convex-parts", "convex", "exact" or "spheres"
+    /// (search and return on it alone); by default the spheres, certified on
+    /// "convex-parts", when a spherized URDF is beside the URDF, else "convex-parts".
     #[staticmethod]
     #[pyo3(signature = (urdf, srdf, scene, request, group = None, model = None))]
     fn from_moveit(

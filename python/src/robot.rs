@@ -21,8 +21,10 @@ pub struct Robot {
 
 #[pymethods]
 impl Robot {
-    /// The robot of a folder, with collision model `model` ("convex-parts" by default,
-    /// "convex", "exact" or "spheres").
+    /// The robot of a folder, with collision model `model` ("convex-parts", "convex",
+    /// "exact" or "spheres": search and return on it alone). Default: the spheres, every
+    /// returned mode certified on "convex-parts", when the folder has a spherized URDF;
+    /// else "convex-parts".
     #[staticmethod]
     #[pyo3(signature = (folder, model = None))]
     fn find_in(folder: PathBuf, model: Option<String>) -> PyResult<Robot> {
@@ -56,10 +58,18 @@ impl Robot {
         self.urdf.clone()
     }
 
-    /// The collision model's name ("convex-parts", "convex", "exact" or "spheres").
+    /// The name of the collision model the search runs on ("convex-parts", "convex",
+    /// "exact" or "spheres").
     #[getter]
     fn model(&self) -> &'static str {
         self.inner.model_name()
+    }
+
+    /// The model that certifies the returned modes ("convex-parts" after a default
+    /// sphere search), or None.
+    #[getter]
+    fn certified(&self) -> Option<&'static str> {
+        self.inner.certified_by()
     }
 
     fn __repr__(&self) -> String {

@@ -34,11 +34,13 @@ pub struct RobotSpec {
     /// child link of the group's deepest joint); `arm`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tip: Option<String>,
-    /// Collision model of the arm: `"convex-parts"` (default: boxes, cylinders and
-    /// spheres as written, each mesh as its convex hull, the contacts of a concave mesh's
-    /// hull confirmed on its convex parts), `"convex"` (hulls only; `"mesh"` is the
-    /// same), `"exact"` (hulls confirmed on the triangle meshes), `"spheres"` (the
-    /// spherized URDF's spheres).
+    /// Collision model of the arm: `"convex-parts"` (boxes, cylinders and spheres as
+    /// written, each mesh as its convex hull, the contacts of a concave mesh's hull
+    /// confirmed on its convex parts), `"convex"` (hulls only; `"mesh"` is the same),
+    /// `"exact"` (hulls confirmed on the triangle meshes), `"spheres"` (the spherized
+    /// URDF's spheres), `"spheres-scalar"`: the search and the returned modes on that
+    /// model alone. Absent (the default): the spheres, every returned mode certified on
+    /// `"convex-parts"`, when the robot has a spherized URDF; else `"convex-parts"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub model: Option<String>,
     /// The spherized URDF for `model = "spheres"`, relative to the problem file (default:

@@ -318,3 +318,36 @@ fn a_named_model_searches_and_returns_uncertified() {
     );
     assert_eq!((collision.repaired, collision.dropped), (0, 0));
 }
+
+/// The spheres are not a bound either way: at this goal the UR5's forearm and wrist
+/// spheres overlap where its meshes are apart. The default search then runs on the
+/// meshes (as for a robot without spheres) with a warning, rather than rejecting a goal
+/// that MoveIt and `convex-parts` accept.
+#[test]
+fn a_goal_only_the_spheres_call_in_collision_is_searched_on_the_meshes() {
+    let files = RobotFiles::find_in(&common::data("robots/ur5")).unwrap();
+    let dir = common::data("mbm/ur5/bookshelf_small_ur5");
+    let (scene, request) = (dir.join("scene0009.yaml"), dir.join("request0009.yaml"));
+    let spheres = ArmRobot::load(&files, Some("spheres")).unwrap();
+    let err = spheres
+        .moveit_problem(&scene, &request, None)
+        .err()
+        .unwrap();
+    assert!(err.to_string().contains("forearm_link"), "{err}");
+    let robot = ArmRobot::load(&files, None).unwrap();
+    let loaded = robot.moveit_problem(&scene, &request, None).unwrap();
+    assert!(
+        loaded
+            .warnings
+            .iter()
+            .any(|w| w.contains("searching on convex-parts, uncertified")),
+        "{:?}",
+        loaded.warnings
+    );
+    let pathmodes::io::AnyProblem::Arm(problem) = loaded.problem else {
+        panic!("not an arm problem");
+    };
+    let models = problem.collision.as_ref().unwrap();
+    assert_eq!(models.searched, "convex-parts");
+    assert!(models.certifier.is_none());
+}

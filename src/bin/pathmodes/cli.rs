@@ -97,7 +97,7 @@ pub struct RunArgs {
     /// Planning group (default: the request's `group_name`); with `--urdf`.
     #[arg(long, requires = "urdf")]
     pub group: Option<String>,
-    /// Collision model of the robot: `convex-parts` (default), `convex`, `exact`, `spheres`; with `--urdf`.
+    /// Collision model of the robot: `convex-parts`, `convex`, `exact`, `spheres` (search and return on it alone); with `--urdf`. Default: spheres certified on convex-parts when a spherized URDF is beside the URDF, else convex-parts.
     #[arg(long, requires = "urdf")]
     pub model: Option<String>,
 }

@@ -122,6 +122,17 @@ impl ArmModel {
         self.collider.notes()
     }
 
+    /// The certifying model's own checker of `arm` among `world` (to search on it where
+    /// the search model cannot start), when this model certifies.
+    pub(super) fn certifying_validity(&self, arm: &Arm, world: Arc<World>) -> Option<ArmValidity> {
+        let collider = self.certify.as_ref()?;
+        Some(ArmValidity::new(
+            Arc::new(arm.clone()),
+            collider.clone(),
+            world,
+        ))
+    }
+
     /// The certifier of `arm`'s modes among `world` (state checks on the certifying
     /// collider, segments every `resolution`), when this model certifies.
     pub(super) fn certifier(

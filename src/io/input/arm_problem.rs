@@ -113,13 +113,14 @@ impl ArmRobot {
             hold: query.held(&self.robot, &group),
             ..Default::default()
         };
-        let problem = self.problem(
+        let (problem, moved) = self.problem_with_warning(
             &problem_name,
             group,
             &query,
             world.obstacles.clone(),
             params.clone(),
         )?;
+        warnings.extend(moved);
         let resolved = problem.resolved_params();
         let scene = arm_scene(&problem, spec, world.obstacles, &query, resolved);
         Ok(LoadedProblem {
@@ -151,6 +152,29 @@ impl ArmRobot {
         let goal = space
             .state_from_coordinates(&query.goal)
             .map_err(|e| e.of_state("goal"))?;
+        arm_problem(name, &self.model, space, world, start, goal, params).map(|(p, _)| p)
+    }
+
+    /// [`ArmRobot::problem`], with the warning of a search moved off the spheres (see
+    /// `arm_problem`).
+    fn problem_with_warning(
+        &self,
+        name: &str,
+        group: ArmGroup,
+        query: &ArmQuery,
+        obstacles: Vec<PlacedShape>,
+        params: PlannerParams,
+    ) -> Result<(Problem<Arm>, Option<String>)> {
+        let world = Arc::new(World::from_specs(&obstacles, Path::new("."))?);
+        let space = self
+            .model
+            .space(&self.robot, group, query.template.clone())?;
+        let start = space
+            .state_from_coordinates(&query.start)
+            .map_err(|e| e.of_state("start"))?;
+        let goal = space
+            .state_from_coordinates(&query.goal)
+            .map_err(|e| e.of_state("goal"))?;
         arm_problem(name, &self.model, space, world, start, goal, params)
     }
 }
@@ -159,6 +183,11 @@ impl ArmRobot {
 /// when its states are ([`RakeMotion`]; the same states at the same resolution as the
 /// default validator), and its collision models named, with the certifier of its modes
 /// when the model has one (segments at the problem's resolution).
+///
+/// A default sphere search whose start or goal the spheres call in collision while the
+/// certifying meshes call it free (the spheres are not a bound: a folded UR5's forearm
+/// and wrist spheres overlap) searches on the meshes instead, uncertified, as a problem
+/// without a spherized URDF would; the warning says so.
 fn arm_problem(
     name: impl Into<String>,
     model: &ArmModel,
@@ -167,17 +196,50 @@ fn arm_problem(
     start: Vec<f64>,
     goal: Vec<f64>,
     params: PlannerParams,
-) -> Result<Problem<Arm>> {
+) -> Result<(Problem<Arm>, Option<String>)> {
+    let name = name.into();
     let validity: ArmValidity = model.validity(&space, world.clone())?;
     let simd = validity.simd().cloned();
-    let problem = Problem::new(name, space, validity, start, goal, params)?;
+    let problem = match Problem::new(
+        name.clone(),
+        space.clone(),
+        validity,
+        start.clone(),
+        goal.clone(),
+        params.clone(),
+    ) {
+        Ok(problem) => problem,
+        Err(e) => {
+            let hit = match &e {
+                Error::InCollision { what, obstacle, .. } => Some((what.clone(), obstacle.clone())),
+                _ => None,
+            };
+            let meshes = model.certifying_validity(&space, world);
+            let (Some((what, obstacle)), Some(meshes), Some(searched)) =
+                (hit, meshes, model.certified_by())
+            else {
+                return Err(e);
+            };
+            let problem = Problem::new(name, space, meshes, start, goal, params)?
+                .with_collision_models(searched, None)?;
+            let warning = format!(
+                "the {what} is in collision on the {} model ({obstacle}) but free on {searched}: \
+                 searching on {searched}, uncertified",
+                model.name()
+            );
+            return Ok((problem, Some(warning)));
+        }
+    };
     let resolution = problem.motion.resolution();
     let problem = match simd {
         Some(simd) => problem.with_motion(RakeMotion::new(simd, resolution)),
         None => problem,
     };
     let certifier = model.certifier(&problem.space, world, resolution);
-    problem.with_collision_models(model.name(), certifier)
+    Ok((
+        problem.with_collision_models(model.name(), certifier)?,
+        None,
+    ))
 }
 
 /// The scene of an arm problem (for results and viewers).
@@ -258,7 +320,7 @@ pub(super) fn build_arm(
     let goal = space
         .state_from_coordinates(&query.goal)
         .map_err(|e| e.of_state("query.goal"))?;
-    arm_problem(
+    let (problem, moved) = arm_problem(
         file.name,
         &robot.model,
         space,
@@ -266,5 +328,7 @@ pub(super) fn build_arm(
         start,
         goal,
         file.planner,
-    )
+    )?;
+    warnings.extend(moved);
+    Ok(problem)
 }

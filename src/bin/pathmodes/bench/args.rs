@@ -93,7 +93,7 @@ pub struct BenchMbmArgs {
     /// Wall-clock limit per problem in seconds (a first path within it counts as solved).
     #[arg(long, default_value_t = 1.0)]
     pub time_limit: f64,
-    /// Collision model of the robot: `convex-parts` (default), `convex`, `exact`, `spheres`.
+    /// Collision model of the robot: `convex-parts`, `convex`, `exact`, `spheres` (search and return on it alone). Default: spheres certified on convex-parts when the robot has a spherized URDF, else convex-parts.
     #[arg(long)]
     pub model: Option<String>,
     /// Seed of every run.
