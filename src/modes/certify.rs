@@ -192,7 +192,7 @@ pub fn repair<S: StateSpace>(
     for (k, s) in path.iter().enumerate() {
         if k == 0 || k == last || strict.is_valid(s) {
             waypoints.push(s.clone());
-        } else if let Some(q) = free_near(strict, s, &mut rng, &mut LOCAL_BUDGET.clone()) {
+        } else if let Some(q) = free_near(strict, s, &mut rng, &mut { LOCAL_BUDGET }) {
             waypoints.push(q);
         }
     }

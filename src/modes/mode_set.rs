@@ -82,7 +82,8 @@ pub struct ModeSet {
     pub termination: Termination,
     /// Whether roadmap and every mode converged.
     pub converged: bool,
-    /// Wall-clock time of the run in seconds.
+    /// Wall-clock time of the run in seconds (the estimator's, which its time limit
+    /// bounds; a certification after it reports its own in `collision`).
     pub time_s: f64,
     /// Final roadmap size.
     pub roadmap: RoadmapStats,

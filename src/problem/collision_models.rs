@@ -49,8 +49,11 @@ impl<S: StateSpace> Problem<S> {
     ///     validity,
     ///     motion: Arc::new(MotionValidator::new(0.05)),
     /// };
-    /// let err = p.clone().with_collision_models("loose", Some(certifier(Arc::new(wall))));
-    /// assert!(err.unwrap_err().to_string().contains("goal"));
+    /// let Err(e) = p.clone().with_collision_models("loose", Some(certifier(Arc::new(wall))))
+    /// else {
+    ///     panic!("a goal in collision under the certifier was accepted");
+    /// };
+    /// assert!(e.to_string().contains("goal (under the strict model)"), "{e}");
     /// let q = p.with_collision_models("loose", Some(certifier(Arc::new(AlwaysValid)))).unwrap();
     /// assert_eq!(q.collision.as_ref().unwrap().searched, "loose");
     /// assert!(q.certifying().is_some());
