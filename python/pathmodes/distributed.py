@@ -379,6 +379,7 @@ def _mbm_task(
     except pathmodes.InvalidStateError as error:
         # A start or goal in collision or out of bounds is a result, as in the CLI.
         result["error"] = str(error)
+        result.update(repaired=0, dropped=0)
         return result
     result["valid"] = True
     modes = problem.run(seed=seed, time_limit=time_limit)
@@ -388,6 +389,11 @@ def _mbm_task(
     result["modes"] = len(modes)
     result["time_s"] = modes.time_s
     result["termination"] = modes.termination
+    # What certifying the modes on the meshes did (a default sphere search), as the CLI
+    # counts it: merged modes count as dropped.
+    collision = json.loads(modes.to_json()).get("collision") or {}
+    result["repaired"] = collision.get("repaired", 0)
+    result["dropped"] = collision.get("dropped", 0) + collision.get("merged", 0)
     return result
 
 
@@ -442,6 +448,8 @@ def mbm_summary(results: list[dict[str, Any]]) -> dict[str, Any]:
         "valid": sum(r["valid"] for r in results),
         "solved": len(solved),
         "mean_time_s": sum(r["time_s"] for r in results) / n if n else 0.0,
+        "repaired": sum(r["repaired"] for r in results),
+        "dropped": sum(r["dropped"] for r in results),
     }
 
 
@@ -493,6 +501,7 @@ def bench_mbm(
     return {
         "robot": str(urdf),
         "model": loaded.model,
+        "certified": loaded.certified,
         "time_limit_s": float(time_limit),
         "seed": seed,
         "summary": mbm_summary(results),
