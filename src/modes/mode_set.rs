@@ -82,7 +82,8 @@ pub struct ModeSet {
     pub termination: Termination,
     /// Whether roadmap and every mode converged.
     pub converged: bool,
-    /// Wall-clock time of the run in seconds.
+    /// Wall-clock time of the run in seconds (the estimator's, which its time limit
+    /// bounds; a certification after it reports its own in `collision`).
     pub time_s: f64,
     /// Final roadmap size.
     pub roadmap: RoadmapStats,
@@ -105,6 +106,10 @@ pub struct ModeSet {
     /// [`label_modes`](crate::homotopy::label_modes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub classes: Option<super::Classes>,
+    /// For problems that name their collision models (arms): which searched, which
+    /// certified the modes, and what certification repaired or dropped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision: Option<super::CollisionCheck>,
 }
 
 /// The full result of a run, with the modes' paths in the space's own state type.
@@ -121,6 +126,9 @@ pub struct Estimate<S: StateSpace> {
     pub iterations: u64,
     /// Seconds to the first valid start→goal path (seed planner or roadmap), if any.
     pub first_path_s: Option<f64>,
+    /// The collision models and the certification of the modes (see
+    /// [`certify_modes`](super::certify_modes)); `None` when the problem names none.
+    pub collision: Option<super::CollisionCheck>,
 }
 
 impl<S: StateSpace> Estimate<S> {
@@ -158,6 +166,7 @@ impl<S: StateSpace> Estimate<S> {
             scene: None,
             joint_names: None,
             classes: None,
+            collision: self.collision.clone(),
         }
     }
 }
