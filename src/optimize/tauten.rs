@@ -64,10 +64,23 @@ pub fn tauten<S: StateSpace>(
     // begins, so once the straight vertices are dropped, no move of the bend before it
     // can turn it without cutting into the face; on the subdivided path a run ending
     // there can.
+    //
+    // Not in joint space: a run translated along one joint is no rigid slide along a
+    // face, and there the slides cost more than they give. On the UR5 (`box_ur5` 0001,
+    // spheres) they were 44 % of the last quarter of a run, and one uninterruptible taut
+    // check overran a 0.5 s time limit by 0.25 s; no arm world needed them.
+    let slides = problem.space.kind() != "arm";
+    let slide = |out: &mut Path<S>, step: f64| {
+        if slides {
+            slide_runs(problem, out, step, max_deviation)
+        } else {
+            0
+        }
+    };
     let mut step = FIRST_STEP * extent;
-    while step >= LAST_STEP * extent {
+    while slides && step >= LAST_STEP * extent {
         let mut sweeps = 0;
-        while sweeps < MAX_SLIDE_SWEEPS && slide_runs(problem, &mut out, step, max_deviation) > 0 {
+        while sweeps < MAX_SLIDE_SWEEPS && slide(&mut out, step) > 0 {
             sweeps += 1;
         }
         step *= 0.5;
@@ -78,8 +91,7 @@ pub fn tauten<S: StateSpace>(
         let before = problem.path_cost(&out);
         reduce(problem, &mut out, max_deviation);
         smooth(problem, &mut out, 4, 8, max_deviation);
-        let slid = compass(problem, &mut out, step, max_deviation)
-            + slide_runs(problem, &mut out, step, max_deviation);
+        let slid = compass(problem, &mut out, step, max_deviation) + slide(&mut out, step);
         cut_corners(
             problem,
             &mut out,
