@@ -272,16 +272,37 @@ impl<S: StateSpace> ModeDatabase<S> {
         optimizer: &dyn PathOptimizer<S>,
         limit: usize,
     ) -> Vec<Optimized<S>> {
+        self.optimize_open_until(problem, optimizer, limit, None)
+    }
+
+    /// [`optimize_open`](Self::optimize_open) that gives up at `deadline`: an iteration
+    /// not started by then is not started, and one that was still running (its taut
+    /// check cut short, see [`with_deadline`](crate::optimize::with_deadline)) is
+    /// discarded, its mode left as it was. Without a deadline, the same as
+    /// `optimize_open`.
+    pub fn optimize_open_until(
+        &self,
+        problem: &Problem<S>,
+        optimizer: &dyn PathOptimizer<S>,
+        limit: usize,
+        deadline: Option<std::time::Instant>,
+    ) -> Vec<Optimized<S>> {
         let open: Vec<&Mode<S>> = self
             .modes
             .iter()
             .filter(|m| !m.converged)
             .take(limit)
             .collect();
+        let late = || deadline.is_some_and(|t| std::time::Instant::now() >= t);
         open.into_par_iter()
-            .map(|mode| Optimized {
-                id: mode.id,
-                path: next_path(problem, optimizer, mode),
+            .filter_map(|mode| {
+                if late() {
+                    return None;
+                }
+                let path = crate::optimize::with_deadline(deadline, || {
+                    next_path(problem, optimizer, mode)
+                });
+                (!late()).then_some(Optimized { id: mode.id, path })
             })
             .collect()
     }

@@ -140,6 +140,12 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                 converged: false,
             })
         };
+        // The time limit as an instant, for the optimizer work of a round: a round cut
+        // off there is discarded (see `ModeDatabase::optimize_open_until`).
+        let deadline = params
+            .time_limit
+            .and_then(|t| std::time::Duration::try_from_secs_f64(t).ok())
+            .and_then(|t| started.checked_add(t));
         let mut roadmap = SparseRoadmap::new(problem);
         let mut database = ModeDatabase::new(problem);
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
@@ -263,7 +269,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                 let db = &database;
                 rayon::join(
                     || grow(&mut roadmap, &mut sample_rng),
-                    || db.optimize_open(problem, optimizer, steps),
+                    || db.optimize_open_until(problem, optimizer, steps, deadline),
                 )
             };
             note_first_path(&proposals);

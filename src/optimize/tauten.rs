@@ -12,6 +12,7 @@
 //! lie on straight stretches, so that each bend's neighbours are the next bends, then
 //! smooths, string-pulls and cuts corners in rounds until a round gains nothing.
 
+use super::deadline::past_deadline;
 use super::passes::{cut_corners, improves, reduce, smooth, within_deviation};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
@@ -78,7 +79,7 @@ pub fn tauten<S: StateSpace>(
         }
     };
     let mut step = FIRST_STEP * extent;
-    while slides && step >= LAST_STEP * extent {
+    while slides && step >= LAST_STEP * extent && !past_deadline() {
         let mut sweeps = 0;
         while sweeps < MAX_SLIDE_SWEEPS && slide(&mut out, step) > 0 {
             sweeps += 1;
@@ -88,6 +89,10 @@ pub fn tauten<S: StateSpace>(
     drop_straight(problem, &mut out);
     let mut step = FIRST_STEP * extent;
     for _ in 0..MAX_ROUNDS {
+        // A time limit reached: the caller discards what this check would give.
+        if past_deadline() {
+            return path.to_vec();
+        }
         let before = problem.path_cost(&out);
         reduce(problem, &mut out, max_deviation);
         smooth(problem, &mut out, 4, 8, max_deviation);
