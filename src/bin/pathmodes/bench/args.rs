@@ -153,6 +153,9 @@ pub struct BenchStabilityArgs {
     /// Collision model of the robot (see `bench mbm --model`).
     #[arg(long)]
     pub model: Option<String>,
+    /// Set any `[planner]` key of every problem, as `run --planner` does (repeatable).
+    #[arg(long, value_name = "KEY=VALUE")]
+    pub planner: Vec<String>,
     /// Write the report as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,

@@ -180,6 +180,7 @@ fn run_seeds(
     args: &BenchStabilityArgs,
     stop: &Arc<AtomicBool>,
 ) -> anyhow::Result<ProblemEntry> {
+    crate::commands::set_planner_keys(loaded.problem.params_mut(), &args.planner)?;
     loaded.problem.params_mut().time_limit = Some(args.time_limit);
     loaded.problem.params_mut().validate()?;
     let problem = &loaded.problem;

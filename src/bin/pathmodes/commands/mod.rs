@@ -7,6 +7,7 @@ mod render;
 mod report;
 mod result_file;
 mod run;
+pub(crate) use run::set_planner_keys;
 mod threads;
 mod verify;
 
