@@ -371,11 +371,10 @@ mod tests {
         }
     }
 
-    /// A plane searched around a disc of radius 0.8 and certified around the same disc
-    /// at radius 1.0 (the sphere model's shortfall, in small), or `strict` given.
-    fn problem(strict: Arc<dyn StateValidity<[f64; 2]>>) -> Problem<Plane> {
+    /// A plane searched around a disc of radius 0.8, without a certifier.
+    fn searched() -> Problem<Plane> {
         let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        let p = Problem::new(
+        Problem::new(
             "disc",
             plane,
             disc(0.8),
@@ -383,7 +382,13 @@ mod tests {
             [9.0, 5.0],
             PlannerParams::default(),
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    /// A plane searched around a disc of radius 0.8 and certified around the same disc
+    /// at radius 1.0 (the sphere model's shortfall, in small), or `strict` given.
+    fn problem(strict: Arc<dyn StateValidity<[f64; 2]>>) -> Problem<Plane> {
+        let p = searched();
         let resolution = p.motion.resolution();
         let certifier = Certifier {
             model: "strict".into(),
@@ -476,16 +481,7 @@ mod tests {
 
     #[test]
     fn problems_without_a_certifier_are_left_alone() {
-        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        let p = Problem::new(
-            "disc",
-            plane,
-            disc(0.8),
-            [1.0, 5.0],
-            [9.0, 5.0],
-            PlannerParams::default(),
-        )
-        .unwrap();
+        let p = searched();
         let step = comparison_step(&p);
         let mut modes = vec![Mode::new(&p, 0, over_the_top(), step)];
         assert!(certify_modes(&p, &Simplifier::default(), &mut modes).is_none());

@@ -131,6 +131,29 @@ const LAST_STEP: f64 = 1e-5;
 /// Sweeps of [`slide_runs`] at most per step size, before the rounds.
 const MAX_SLIDE_SWEEPS: usize = 20;
 
+/// `v` moved by about `step` in the space's metric along coordinate `k / 2`, forward for
+/// even `k` and backward for odd: a probe step measures how far one unit of that
+/// coordinate moves the state there. `None` where the coordinate does not move it.
+fn coordinate_step<S: StateSpace>(
+    space: &S,
+    v: &S::State,
+    k: usize,
+    step: f64,
+) -> Option<S::State> {
+    let base = space.coordinates(v);
+    let probe = 1e-3 * step;
+    let mut c = base.clone();
+    c[k / 2] += probe;
+    let scale = space.distance(v, &space.state_from_coordinates(&c).ok()?);
+    if !(scale.is_finite() && scale > 0.0) {
+        return None;
+    }
+    let mut c = base;
+    let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+    c[k / 2] += sign * step * probe / scale;
+    space.state_from_coordinates(&c).ok()
+}
+
 /// One sweep of compass moves: each bend vertex, in turn, tries a step of about `step`
 /// (in the space's metric) along each of its coordinates, both ways, and keeps each move
 /// that shortens its two segments and leaves them valid. Where a vertex is pressed
@@ -155,22 +178,7 @@ fn compass<S: StateSpace>(
         let dimension = space.coordinates(&path[i]).len();
         for k in 0..2 * dimension {
             let v = path[i].clone();
-            let base = space.coordinates(&v);
-            // A probe step measures how far one unit of this coordinate moves the state.
-            let probe = 1e-3 * step;
-            let mut c = base.clone();
-            c[k / 2] += probe;
-            let Ok(probed) = space.state_from_coordinates(&c) else {
-                continue;
-            };
-            let scale = space.distance(&v, &probed);
-            if !(scale.is_finite() && scale > 0.0) {
-                continue;
-            }
-            let mut c = base;
-            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
-            c[k / 2] += sign * step * probe / scale;
-            let Ok(moved) = space.state_from_coordinates(&c) else {
+            let Some(moved) = coordinate_step(space, &v, k, step) else {
                 continue;
             };
             if space.satisfies_bounds(&moved)
@@ -225,24 +233,11 @@ fn slide_runs<S: StateSpace>(
             };
             let dimension = space.coordinates(&path[first]).len();
             for k in 0..2 * dimension {
-                let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
                 let run = &path[first..=last];
-                // Each vertex moves by `step` in the metric, measured at the vertex by a
-                // probe step as in `compass`.
                 let moved: Option<Vec<S::State>> = run
                     .iter()
                     .map(|v| {
-                        let base = space.coordinates(v);
-                        let probe = 1e-3 * step;
-                        let mut c = base.clone();
-                        c[k / 2] += probe;
-                        let scale = space.distance(v, &space.state_from_coordinates(&c).ok()?);
-                        if !(scale.is_finite() && scale > 0.0) {
-                            return None;
-                        }
-                        let mut c = base;
-                        c[k / 2] += sign * step * probe / scale;
-                        let moved = space.state_from_coordinates(&c).ok()?;
+                        let moved = coordinate_step(space, v, k, step)?;
                         space.satisfies_bounds(&moved).then_some(moved)
                     })
                     .collect();

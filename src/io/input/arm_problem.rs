@@ -142,17 +142,8 @@ impl ArmRobot {
         obstacles: Vec<PlacedShape>,
         params: PlannerParams,
     ) -> Result<Problem<Arm>> {
-        let world = Arc::new(World::from_specs(&obstacles, Path::new("."))?);
-        let space = self
-            .model
-            .space(&self.robot, group, query.template.clone())?;
-        let start = space
-            .state_from_coordinates(&query.start)
-            .map_err(|e| e.of_state("start"))?;
-        let goal = space
-            .state_from_coordinates(&query.goal)
-            .map_err(|e| e.of_state("goal"))?;
-        arm_problem(name, &self.model, space, world, start, goal, params).map(|(p, _)| p)
+        self.problem_with_warning(name, group, query, obstacles, params)
+            .map(|(p, _)| p)
     }
 
     /// [`ArmRobot::problem`], with the warning of a search moved off the spheres (see
