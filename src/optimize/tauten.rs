@@ -149,7 +149,7 @@ fn coordinate_step<S: StateSpace>(
         return None;
     }
     let mut c = base;
-    let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+    let sign = if k.is_multiple_of(2) { 1.0 } else { -1.0 };
     c[k / 2] += sign * step * probe / scale;
     space.state_from_coordinates(&c).ok()
 }
