@@ -145,7 +145,7 @@ fn bench_motion(c: &mut Criterion) {
     let space = Se3::new([[0.0, 10.0]; 3], body.reach()).expect("space");
     let params = PlannerParams::default();
     let resolution = params.resolution * space.maximum_extent();
-    let delta = params.delta_fraction * space.maximum_extent();
+    let delta = space.default_roadmap().delta_fraction * space.maximum_extent();
     let wall = window_wall();
     // Segments of length up to Δ from free states: anywhere near the wall ("near"), or
     // crossing it (through a window or into the wall: "crossing"); and segments of up to

@@ -65,7 +65,7 @@ fn bench_roadmap(c: &mut Criterion) {
     group.sample_size(10);
     for name in ["plane-maze", "sphere", "se2-three-windows"] {
         let mut problem = common::world(name);
-        problem.params_mut().max_failures = 200;
+        problem.params_mut().max_failures = Some(200);
         with_problem!(&problem, p => {
             // From start and goal alone to M = 200 consecutive failures.
             group.bench_function(BenchmarkId::new("to_200_failures", name), |b| {

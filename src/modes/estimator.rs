@@ -33,7 +33,7 @@ type ProgressObserver<'a> = Box<dyn Fn(&Progress) + Send + Sync + 'a>;
 ///     ..Default::default()
 /// };
 /// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-/// let params = PlannerParams { max_failures: 500, ..Default::default() };
+/// let params = PlannerParams { max_failures: Some(500), ..Default::default() };
 /// let problem = Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], params).unwrap();
 /// let estimate = Estimator::new(&problem).run();
 /// assert_eq!(estimate.termination, Termination::Converged);
@@ -147,6 +147,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             .and_then(|t| std::time::Duration::try_from_secs_f64(t).ok())
             .and_then(|t| started.checked_add(t));
         let mut roadmap = SparseRoadmap::new(problem);
+        let per_iteration = usize::try_from(problem.samples_per_iteration()).unwrap_or(usize::MAX);
         let mut database = ModeDatabase::new(problem);
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
         let mut iterations = 0u64;
@@ -238,7 +239,8 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                 break t;
             }
             // One round: every open mode gets an optimizer iteration (in parallel) while
-            // the roadmap draws as many samples (at least one while it grows), so that
+            // the roadmap draws `samples_per_iteration` times as many samples (at least
+            // that many while it grows; one each in the paper's loop), so that
             // the roadmap and the database advance together as in the paper's loop. A
             // round's size depends on counts only, never on timing: the result is the
             // same at any number of threads.
@@ -249,7 +251,7 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
             let samples = if roadmap_done {
                 0
             } else {
-                steps.max(1).min(budget)
+                (steps.max(1) * per_iteration).min(budget)
             };
             let optimizer = &*self.optimizer;
             let grow = |roadmap: &mut SparseRoadmap<S>, rng: &mut PlannerRng| {

@@ -10,7 +10,7 @@
 /// use pathmodes::validity::AlwaysValid;
 /// use std::sync::Mutex;
 /// let plane = Plane::new([[0.0, 1.0], [0.0, 1.0]]).unwrap();
-/// let params = PlannerParams { max_failures: 50, ..Default::default() };
+/// let params = PlannerParams { max_failures: Some(50), ..Default::default() };
 /// let p = Problem::new("free", plane, AlwaysValid, [0.1, 0.1], [0.9, 0.9], params).unwrap();
 /// let last = Mutex::new(None::<Progress>);
 /// let e = Estimator::new(&p).with_progress(|s| *last.lock().unwrap() = Some(*s)).run();

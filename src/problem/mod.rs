@@ -6,6 +6,6 @@ mod planning_problem;
 mod seed_planner;
 
 pub use collision_models::{Certifier, CollisionModels};
-pub use params::{ModeDistance, MotionCheck, PlannerParams};
+pub use params::{InterfaceRule, ModeDistance, MotionCheck, PlannerParams};
 pub use planning_problem::{Path, Problem};
 pub use seed_planner::SeedPlanner;

@@ -3,6 +3,7 @@
 use super::SeedPlanner;
 use crate::distance::Equivalence;
 use crate::error::{Error, Result};
+pub use crate::space::InterfaceRule;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of multi-mode estimation. Defaults are those of the paper (its appendix
@@ -11,8 +12,9 @@ use serde::{Deserialize, Serialize};
 /// ```
 /// use pathmodes::problem::PlannerParams;
 /// let p = PlannerParams::default();
-/// assert_eq!(p.max_failures, 5000);
-/// // ε and ε_E come from the space unless given (see `Problem::epsilon`).
+/// // Δ, M, ε and ε_E come from the space unless given (see `Problem::max_failures`,
+/// // `Problem::epsilon`).
+/// assert_eq!(p.max_failures, None);
 /// assert_eq!(p.epsilon, None);
 /// assert!(p.validate().is_ok());
 /// let both = PlannerParams { epsilon: Some(0.3), epsilon_fraction: Some(0.02), ..p };
@@ -24,11 +26,30 @@ pub struct PlannerParams {
     /// Seed of the random number generator.
     pub seed: u64,
     /// Visibility radius Δ of the sparse roadmap, as a fraction of the space's maximum
-    /// extent.
-    pub delta_fraction: f64,
+    /// extent; the space's default when absent
+    /// ([`StateSpace::default_roadmap`](crate::space::StateSpace::default_roadmap): the
+    /// paper's 0.1, 0.3 for arms of many joints). Results carry the resolved value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_fraction: Option<f64>,
     /// M: the roadmap has converged after this many consecutive samples that added
-    /// nothing.
-    pub max_failures: u64,
+    /// nothing; the space's default when absent (the paper's 5000, 500 for arms of many
+    /// joints).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_failures: Option<u64>,
+    /// Which vertices the roadmap's interface rule joins: `"vertices"` (SPARS: the two
+    /// nearest visible vertices of the sample, the paper's roadmap) or `"guards"` (the
+    /// two nearest visible guards, each pair once: connectors make no new interfaces, as
+    /// in the visibility roadmap of Siméon et al.); the space's default when absent
+    /// (`"guards"` for arms of many joints, where with `"vertices"` the rule never stops
+    /// firing).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interface: Option<InterfaceRule>,
+    /// Roadmap samples drawn per optimizer iteration in each round of the estimator (the
+    /// paper's loop draws one); the space's default when absent (1, 20 for arms of many
+    /// joints, whose optimizer iterations cost far more than a sample). A count, never
+    /// a time: the modes found stay the same at any number of threads.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub samples_per_iteration: Option<u64>,
     /// Stretch factor t of the roadmap's quality rule; 0 turns the rule off.
     pub stretch: f64,
     /// ε: two paths whose Hausdorff distance is below this are the same mode, in the
@@ -173,8 +194,10 @@ impl Default for PlannerParams {
     fn default() -> Self {
         Self {
             seed: 1,
-            delta_fraction: 0.1,
-            max_failures: 5000,
+            delta_fraction: None,
+            max_failures: None,
+            interface: None,
+            samples_per_iteration: None,
             stretch: 0.0,
             epsilon: None,
             epsilon_fraction: None,
@@ -228,7 +251,7 @@ impl PlannerParams {
             }
         }
         let positive = [
-            ("delta_fraction", Some(self.delta_fraction)),
+            ("delta_fraction", self.delta_fraction),
             ("epsilon", self.epsilon),
             ("epsilon_fraction", self.epsilon_fraction),
             ("resolution", Some(self.resolution)),
@@ -299,9 +322,14 @@ impl PlannerParams {
                 message: format!("planner.max_cost_ratio must be a number ≥ 1, got {r}"),
             });
         }
-        if self.max_failures == 0 {
+        if self.max_failures == Some(0) {
             return Err(Error::InvalidProblem {
                 message: "planner.max_failures must be at least 1".into(),
+            });
+        }
+        if self.samples_per_iteration == Some(0) {
+            return Err(Error::InvalidProblem {
+                message: "planner.samples_per_iteration must be at least 1".into(),
             });
         }
         Ok(())

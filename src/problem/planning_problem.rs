@@ -1,6 +1,6 @@
 //! [`Problem`]: everything the estimator needs, checked once at construction.
 
-use super::{CollisionModels, ModeDistance, PlannerParams};
+use super::{CollisionModels, InterfaceRule, ModeDistance, PlannerParams};
 use crate::error::{Error, Result};
 use crate::space::{StateSpace, Tolerance};
 use crate::validity::{MotionValidator, MotionValidity, StateValidity};
@@ -160,9 +160,56 @@ impl<S: StateSpace> Problem<S> {
             .sum()
     }
 
-    /// The visibility radius Δ in absolute units.
+    /// The visibility radius Δ in absolute units: [`delta_fraction`](Self::delta_fraction)
+    /// × the space's maximum extent.
     pub fn delta(&self) -> f64 {
-        self.params.delta_fraction * self.space.maximum_extent()
+        self.delta_fraction() * self.space.maximum_extent()
+    }
+
+    /// Δ as a fraction of the space's extent: the problem's `delta_fraction`, else the
+    /// space's default ([`StateSpace::default_roadmap`]).
+    pub fn delta_fraction(&self) -> f64 {
+        self.params
+            .delta_fraction
+            .unwrap_or_else(|| self.space.default_roadmap().delta_fraction)
+    }
+
+    /// M: the problem's `max_failures`, else the space's default
+    /// ([`StateSpace::default_roadmap`]: the paper's 5000, 500 for arms of many joints).
+    ///
+    /// ```
+    /// use pathmodes::problem::{PlannerParams, Problem};
+    /// use pathmodes::space::Plane;
+    /// use pathmodes::validity::AlwaysValid;
+    /// let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+    /// let mut p = Problem::new("free", plane, AlwaysValid, [1.0, 1.0], [9.0, 9.0],
+    ///     PlannerParams::default()).unwrap();
+    /// assert_eq!(p.max_failures(), 5000);
+    /// p.params.max_failures = Some(200);
+    /// assert_eq!(p.max_failures(), 200);
+    /// assert_eq!(p.resolved_params().delta_fraction, Some(0.1));
+    /// ```
+    pub fn max_failures(&self) -> u64 {
+        self.params
+            .max_failures
+            .unwrap_or_else(|| self.space.default_roadmap().max_failures)
+    }
+
+    /// Which vertices the roadmap's interface rule joins: the problem's `interface`,
+    /// else the space's default ([`StateSpace::default_roadmap`]).
+    pub fn interface(&self) -> InterfaceRule {
+        self.params
+            .interface
+            .unwrap_or_else(|| self.space.default_roadmap().interface)
+    }
+
+    /// Roadmap samples per optimizer iteration in a round of the estimator: the
+    /// problem's `samples_per_iteration`, else the space's default
+    /// ([`StateSpace::default_roadmap`]).
+    pub fn samples_per_iteration(&self) -> u64 {
+        self.params
+            .samples_per_iteration
+            .unwrap_or_else(|| self.space.default_roadmap().samples_per_iteration)
     }
 
     /// The extent of what the mode distance measures, which a relative ε is a fraction
@@ -257,10 +304,15 @@ impl<S: StateSpace> Problem<S> {
 
     /// The parameters with ε resolved to its absolute value (`epsilon`, no
     /// `epsilon_fraction`) and ε_E to its absolute value when it is one (`epsilon_e`),
-    /// else to its fraction (`epsilon_e_fraction`): what results record, so that a run
-    /// can be reproduced from its own record, on any space.
+    /// else to its fraction (`epsilon_e_fraction`), and the roadmap's parameters to the
+    /// values the run used (the space's defaults where the problem sets none): what
+    /// results record, so that a run can be reproduced from its own record, on any space.
     pub fn resolved_params(&self) -> PlannerParams {
         let mut params = self.params.clone();
+        params.delta_fraction = Some(self.delta_fraction());
+        params.max_failures = Some(self.max_failures());
+        params.interface = Some(self.interface());
+        params.samples_per_iteration = Some(self.samples_per_iteration());
         params.epsilon = Some(self.epsilon());
         params.epsilon_fraction = None;
         (params.epsilon_e, params.epsilon_e_fraction) = match self.epsilon_e_tolerance() {

@@ -3,7 +3,7 @@
 use super::via_pairs::{PairLimits, pair_sequences};
 use super::{Rule, UnionFind};
 use crate::nearest::Gnat;
-use crate::problem::{Path, Problem};
+use crate::problem::{InterfaceRule, Path, Problem};
 use crate::space::{PlannerRng, StateSpace};
 use petgraph::graph::{NodeIndex, UnGraph};
 use serde::{Deserialize, Serialize};
@@ -34,8 +34,8 @@ pub struct StepOutcome<State> {
 }
 
 /// A sparse visibility roadmap with coverage, connectivity, interface and (optional)
-/// quality rules. Visibility radius Δ and the failure count M come from the problem's
-/// parameters.
+/// quality rules. Visibility radius Δ, the failure count M and which vertices the
+/// interface rule joins ([`InterfaceRule`]) come from the problem's parameters.
 ///
 /// ```
 /// use pathmodes::problem::{PlannerParams, Problem};
@@ -44,7 +44,7 @@ pub struct StepOutcome<State> {
 /// use pathmodes::validity::AlwaysValid;
 /// use rand::SeedableRng;
 /// let plane = Plane::new([[0.0, 1.0], [0.0, 1.0]]).unwrap();
-/// let params = PlannerParams { max_failures: 100, ..Default::default() };
+/// let params = PlannerParams { max_failures: Some(100), ..Default::default() };
 /// let p = Problem::new("free", plane, AlwaysValid, [0.1, 0.1], [0.9, 0.9], params).unwrap();
 /// let mut roadmap = SparseRoadmap::new(&p);
 /// let mut rng = PlannerRng::seed_from_u64(1);
@@ -69,6 +69,12 @@ pub struct SparseRoadmap<S: StateSpace> {
     stretch: f64,
     proposed: HashSet<Vec<u32>>,
     pending: Vec<Vec<S::State>>,
+    /// Per vertex: whether it is a guard (start, goal, or added by the coverage rule).
+    guard: Vec<bool>,
+    /// The interface rule joins guards only ([`InterfaceRule::Guards`]), each pair once.
+    guard_interfaces: bool,
+    /// The guard pairs the interface rule has joined (lower index first).
+    joined: HashSet<(u32, u32)>,
 }
 
 impl<S: StateSpace> SparseRoadmap<S> {
@@ -81,11 +87,14 @@ impl<S: StateSpace> SparseRoadmap<S> {
             start: NodeIndex::new(0),
             goal: NodeIndex::new(1),
             failures: 0,
-            max_failures: problem.params.max_failures,
+            max_failures: problem.max_failures(),
             delta: problem.delta(),
             stretch: problem.params.stretch,
             proposed: HashSet::new(),
             pending: Vec::new(),
+            guard: Vec::new(),
+            guard_interfaces: problem.interface() == InterfaceRule::Guards,
+            joined: HashSet::new(),
         };
         let (start, goal) = (
             roadmap.add_vertex(problem, problem.start.clone()),
@@ -168,7 +177,8 @@ impl<S: StateSpace> SparseRoadmap<S> {
         proposals: &mut Vec<Vec<S::State>>,
     ) -> Rule {
         if visible.is_empty() {
-            self.add_vertex(problem, q);
+            let n = self.add_vertex(problem, q);
+            self.guard[n.index()] = true;
             return Rule::Coverage;
         }
         // Connectivity: one edge to the nearest visible guard of each component.
@@ -190,7 +200,20 @@ impl<S: StateSpace> SparseRoadmap<S> {
             return Rule::Connectivity;
         }
         // Interface: the two nearest visible guards must share an edge.
-        if visible.len() >= 2 {
+        // With guards only, a connector never makes an interface, so the rule stops once
+        // every pair of neighbouring guards is joined (directly or through a connector).
+        if self.guard_interfaces {
+            let mut guards = visible.iter().filter(|(v, _)| self.guard[v.index()]);
+            if let (Some(&(v1, _)), Some(&(v2, _))) = (guards.next(), guards.next()) {
+                let (a, b) = (v1.index() as u32, v2.index() as u32);
+                if self.graph.find_edge(v1, v2).is_none()
+                    && self.joined.insert((a.min(b), a.max(b)))
+                {
+                    self.join(problem, q, v1, v2, proposals);
+                    return Rule::Interface;
+                }
+            }
+        } else if visible.len() >= 2 {
             let (v1, v2) = (visible[0].0, visible[1].0);
             if self.graph.find_edge(v1, v2).is_none() {
                 self.join(problem, q, v1, v2, proposals);
@@ -267,7 +290,17 @@ impl<S: StateSpace> SparseRoadmap<S> {
         let mut roots: Vec<usize> = Vec::new();
         for (v, d) in near {
             let root = self.components.find_immutable(v.index());
-            if self.stretch <= 0.0 && visible.len() >= 2 && roots.contains(&root) {
+            // The interface rule needs the two nearest visible guards (vertices).
+            let enough = if self.guard_interfaces {
+                visible
+                    .iter()
+                    .filter(|(v, _)| self.guard[v.index()])
+                    .count()
+                    >= 2
+            } else {
+                visible.len() >= 2
+            };
+            if self.stretch <= 0.0 && enough && roots.contains(&root) {
                 continue;
             }
             if problem.check_motion(q, &self.graph[v]) {
@@ -280,8 +313,11 @@ impl<S: StateSpace> SparseRoadmap<S> {
         visible
     }
 
+    /// Add `q` as a connector (a guard when it is the start or the goal); the coverage
+    /// rule marks its vertices guards.
     fn add_vertex(&mut self, problem: &Problem<S>, q: S::State) -> NodeIndex {
         self.components.push();
+        self.guard.push(self.graph.node_count() < 2);
         let n = self.graph.add_node(q);
         let graph = &self.graph;
         self.near.add(|a, b| {
@@ -399,5 +435,57 @@ impl<S: StateSpace> SparseRoadmap<S> {
         if self.proposed.insert(key) {
             proposals.push(nodes.iter().map(|&n| self.graph[n].clone()).collect());
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::modes::{Estimator, Termination};
+    use crate::problem::PlannerParams;
+    use crate::space::Plane;
+    use crate::validity::{Circle, PlaneObstacles};
+    use rand::SeedableRng;
+
+    fn disc(interface: InterfaceRule) -> Problem<Plane> {
+        let world = PlaneObstacles {
+            circles: vec![Circle {
+                center: [5.0, 5.0],
+                radius: 1.5,
+            }],
+            ..Default::default()
+        };
+        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+        let params = PlannerParams {
+            max_failures: Some(500),
+            interface: Some(interface),
+            ..Default::default()
+        };
+        Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], params).unwrap()
+    }
+
+    /// Interfaces between guards still close the cycle round an obstacle (both classes
+    /// are found), with no more vertices than interfaces between all vertices make.
+    #[test]
+    fn guard_interfaces_close_cycles_with_fewer_vertices() {
+        let mut vertices = Vec::new();
+        for rule in [InterfaceRule::Vertices, InterfaceRule::Guards] {
+            let p = disc(rule);
+            let mut roadmap = SparseRoadmap::new(&p);
+            let mut rng = PlannerRng::seed_from_u64(3);
+            while !roadmap.converged() {
+                roadmap.step(&p, &mut rng);
+            }
+            assert!(roadmap.solved());
+            vertices.push(roadmap.stats().vertices);
+            let estimate = Estimator::new(&p).run();
+            assert_eq!(estimate.termination, Termination::Converged);
+            assert_eq!(
+                estimate.modes.len(),
+                2,
+                "{rule:?}: above and below the disc"
+            );
+        }
+        assert!(vertices[1] <= vertices[0], "{vertices:?}");
     }
 }

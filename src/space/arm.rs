@@ -385,6 +385,19 @@ impl StateSpace for Arm {
         }
     }
 
+    /// [`RoadmapDefaults::HIGH_DIMENSIONAL_ARM`] for groups of
+    /// [`HIGH_DIMENSIONAL_JOINTS`] joints or more, else the paper's.
+    ///
+    /// [`RoadmapDefaults::HIGH_DIMENSIONAL_ARM`]: super::RoadmapDefaults::HIGH_DIMENSIONAL_ARM
+    /// [`HIGH_DIMENSIONAL_JOINTS`]: super::HIGH_DIMENSIONAL_JOINTS
+    fn default_roadmap(&self) -> super::RoadmapDefaults {
+        if self.variables.len() >= super::HIGH_DIMENSIONAL_JOINTS {
+            super::RoadmapDefaults::HIGH_DIMENSIONAL_ARM
+        } else {
+            super::RoadmapDefaults::PAPER
+        }
+    }
+
     /// The diameter of the region the keypoints can reach, in metres: what ε is a
     /// fraction of under `mode_distance = "position"`. Each keypoint moves about its
     /// *pivot*, the origin of the first group joint on its way from the root (fixed

@@ -3,6 +3,7 @@
 mod arm;
 mod measure;
 mod r3;
+mod roadmap_defaults;
 mod se2;
 mod se3;
 mod state_space;
@@ -14,6 +15,7 @@ pub mod sanity;
 pub use arm::{Arm, ArmState};
 pub use measure::Measure;
 pub use r3::{R3, R3State};
+pub use roadmap_defaults::{HIGH_DIMENSIONAL_JOINTS, InterfaceRule, RoadmapDefaults};
 pub(crate) use se2::wrap_pi;
 pub use se2::{Se2, Se2State};
 pub use se3::{Se3, Se3State};

@@ -127,6 +127,15 @@ pub trait StateSpace: Clone + Send + Sync {
         Tolerances::default()
     }
 
+    /// The roadmap parameters (Δ, M, interface rule, samples per optimizer iteration) a
+    /// problem in this space gets when it sets none of them: the paper's
+    /// ([`RoadmapDefaults::PAPER`]) unless the space says otherwise (arms of many joints).
+    ///
+    /// [`RoadmapDefaults::PAPER`]: super::RoadmapDefaults::PAPER
+    fn default_roadmap(&self) -> super::RoadmapDefaults {
+        super::RoadmapDefaults::PAPER
+    }
+
     /// The names of the [`keypoints`](Self::keypoints), in order, as results and MCAP
     /// files write them; empty (the default) when the keypoints are just the
     /// [`position`](Self::position) or none, which results do not repeat.

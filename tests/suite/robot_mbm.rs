@@ -351,3 +351,50 @@ fn a_goal_only_the_spheres_call_in_collision_is_searched_on_the_meshes() {
     assert_eq!(models.searched, "convex-parts");
     assert!(models.certifier.is_none());
 }
+
+/// Arms of many joints take their own roadmap defaults (interfaces between guards, Δ 0.3,
+/// M 500, 20 samples per optimizer iteration), and with them a Panda run ends converged:
+/// with the paper's roadmap no Panda run of 30 s did (the interface rule kept adding
+/// vertices). The 2-joint arms keep the paper's.
+#[test]
+fn a_panda_run_converges_with_the_arm_roadmap_defaults() {
+    use pathmodes::io::AnyProblem;
+    use pathmodes::problem::InterfaceRule;
+    let files = RobotFiles::find_in(&common::data("robots/panda")).unwrap();
+    let robot = ArmRobot::load(&files, None).unwrap();
+    let problem = panda_problem(&robot, "table_pick_panda", 1);
+    let AnyProblem::Arm(arm) = &problem else {
+        panic!("not an arm problem");
+    };
+    assert_eq!(
+        (
+            arm.delta_fraction(),
+            arm.max_failures(),
+            arm.interface(),
+            arm.samples_per_iteration()
+        ),
+        (0.3, 500, InterfaceRule::Guards, 20)
+    );
+    let set = problem.run(&Default::default()).unwrap();
+    assert_eq!(
+        set.termination,
+        pathmodes::modes::Termination::Converged,
+        "after {:.1} s with {} modes",
+        set.time_s,
+        set.modes.len()
+    );
+    assert!(!set.modes.is_empty());
+    assert!(set.modes.iter().all(|m| m.converged));
+    let params = arm.resolved_params();
+    assert_eq!(params.interface, Some(InterfaceRule::Guards));
+    assert_eq!(params.max_failures, Some(500));
+
+    let planar = crate::common::root().join("worlds/arm-elbow-wall.toml");
+    let AnyProblem::Arm(planar) = pathmodes::io::load_problem(&planar).unwrap().problem else {
+        panic!("not an arm problem");
+    };
+    assert_eq!(
+        (planar.max_failures(), planar.interface()),
+        (5000, InterfaceRule::Vertices)
+    );
+}

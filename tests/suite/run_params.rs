@@ -46,7 +46,11 @@ fn json_and_mcap_record_the_parameters_that_ran() {
             "{what}: max_cost_ratio"
         );
         // What the command line did not override is the file's.
-        assert_eq!(scene.params.max_failures, 1000, "{what}: max_failures");
+        assert_eq!(
+            scene.params.max_failures,
+            Some(1000),
+            "{what}: max_failures"
+        );
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -68,8 +72,12 @@ fn the_library_pipeline_records_the_parameters_that_ran() {
         .expect("runs");
     assert_eq!(set.seed, 11);
     // What ran, with ε and ε_E resolved on the plane: 2 % of its diagonal, 0.1 % of a
-    // mode's cost.
+    // mode's cost; the roadmap's parameters the plane's (the paper's) where the file
+    // sets none.
     let resolved = pathmodes::PlannerParams {
+        delta_fraction: Some(0.1),
+        interface: Some(pathmodes::problem::InterfaceRule::Vertices),
+        samples_per_iteration: Some(1),
         epsilon: Some(0.02 * 10f64.hypot(10.0)),
         epsilon_e_fraction: Some(1e-3),
         ..params

@@ -45,7 +45,7 @@ fn a_raised_interrupt_flag_stops_at_once() {
 #[test]
 fn an_interrupt_from_another_thread_ends_a_long_run() {
     let mut p = torus();
-    p.params.max_failures = 10_000_000; // would run for a very long time
+    p.params.max_failures = Some(10_000_000); // would run for a very long time
     p.params.time_limit = None;
     let flag = Arc::new(AtomicBool::new(false));
     let raiser = {
@@ -69,9 +69,9 @@ fn an_interrupt_from_another_thread_ends_a_long_run() {
 #[test]
 fn the_quality_rule_adds_edges_when_stretch_is_on() {
     let mut without = torus();
-    without.params.max_failures = 300;
+    without.params.max_failures = Some(300);
     let mut with = torus();
-    with.params.max_failures = 300;
+    with.params.max_failures = Some(300);
     with.params.stretch = 1.5;
     let grow = |p: &pathmodes::Problem<pathmodes::space::Torus>| {
         let mut roadmap = SparseRoadmap::new(p);
@@ -109,7 +109,7 @@ fn a_walled_off_goal_ends_after_m_failures_with_no_modes() {
     };
     let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
     let params = pathmodes::PlannerParams {
-        max_failures: 300,
+        max_failures: Some(300),
         time_limit: Some(30.0),
         ..Default::default()
     };

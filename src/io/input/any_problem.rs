@@ -52,6 +52,11 @@ impl AnyProblem {
         crate::with_problem!(self, p => &mut p.params)
     }
 
+    /// M ([`Problem::max_failures`]: the file's value, or the space's default).
+    pub fn max_failures(&self) -> u64 {
+        crate::with_problem!(self, p => p.max_failures())
+    }
+
     /// ε in absolute units ([`Problem::epsilon`]: the file's value, or the fraction of
     /// the world it resolves to).
     pub fn epsilon(&self) -> f64 {

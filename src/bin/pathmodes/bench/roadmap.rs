@@ -60,7 +60,7 @@ pub fn bench_roadmap(args: BenchRoadmapArgs) -> anyhow::Result<()> {
     let mut loaded = load_problem(&args.file)?;
     let params = loaded.problem.params_mut();
     if let Some(m) = args.max_failures {
-        params.max_failures = m;
+        params.max_failures = Some(m);
     }
     if let Some(t) = args.time_limit {
         params.time_limit = Some(t);
@@ -120,7 +120,7 @@ fn measure(problem: &AnyProblem, args: &BenchRoadmapArgs) -> anyhow::Result<Repo
     Ok(Report {
         problem: name.to_string(),
         space: problem.kind().into(),
-        max_failures: params.max_failures,
+        max_failures: problem.max_failures(),
         delta: problem.delta(),
         resolution: params.resolution * problem.maximum_extent(),
         median: Medians {

@@ -68,7 +68,7 @@ fn run_loaded(
     if let Some(out) = &args.mcap {
         write_mcap_profile(&set, out, args.mcap_profile)?;
     }
-    Ok((set, loaded.problem.params().max_failures))
+    Ok((set, loaded.problem.max_failures()))
 }
 
 /// Run any problem with its own parameters through the library's pipeline
