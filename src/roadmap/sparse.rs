@@ -290,13 +290,16 @@ impl<S: StateSpace> SparseRoadmap<S> {
         let mut roots: Vec<usize> = Vec::new();
         for (v, d) in near {
             let root = self.components.find_immutable(v.index());
-            // The interface rule needs the two nearest visible guards (vertices).
+            // The interface rule needs the two nearest visible vertices, or with guard
+            // interfaces the two nearest visible guards: a connector then matters only
+            // as its component's nearest visible vertex.
             let enough = if self.guard_interfaces {
-                visible
-                    .iter()
-                    .filter(|(v, _)| self.guard[v.index()])
-                    .count()
-                    >= 2
+                !self.guard[v.index()]
+                    || visible
+                        .iter()
+                        .filter(|(v, _)| self.guard[v.index()])
+                        .count()
+                        >= 2
             } else {
                 visible.len() >= 2
             };
