@@ -84,14 +84,16 @@ fn deformable<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> 
         && deforms_into(problem, &a.path, &b.path, 0.5 * epsilon)
 }
 
-/// Whether two modes are one: closer than ε (positions of rigid bodies under
-/// [`ModeDistance::Position`], states otherwise), by the problem's equivalence.
+/// Whether two modes are one: closer than ε (under [`ModeDistance::Position`] every
+/// keypoint's two tracks: a rigid body's position, each keypoint link of an arm; the
+/// states otherwise), by the problem's equivalence.
 pub(crate) fn equivalent<S: StateSpace>(problem: &Problem<S>, a: &Mode<S>, b: &Mode<S>) -> bool {
     within(problem, a, b, problem.epsilon())
 }
 
 /// Whether two paths of `problem` are one mode by the database's own test: closer than
-/// ε by the problem's mode distance (for rigid bodies the positions, unless
+/// ε by the problem's mode distance (for rigid bodies the positions, for arms every
+/// keypoint's track, unless
 /// `mode_distance = "state"`) and equivalence. For matching the modes of different runs.
 ///
 /// ```
@@ -374,7 +376,8 @@ impl<S: StateSpace> ModeDatabase<S> {
     }
 
     /// Index of the first stored mode (other than `skip`) closer than ε to `mode`
-    /// (positions of rigid bodies under [`ModeDistance::Position`], states otherwise).
+    /// (the keypoints' tracks, a rigid body's position or an arm's links, under
+    /// [`ModeDistance::Position`], states otherwise).
     fn equivalent_to(
         &self,
         problem: &Problem<S>,
