@@ -355,7 +355,6 @@ mod tests {
     use super::*;
     use crate::problem::{Path, PlannerParams};
     use crate::space::Plane;
-    use crate::validity::{Circle, PlaneObstacles};
 
     /// Leaves paths as they are, so that the order of merges is known.
     struct Keep;
@@ -375,23 +374,7 @@ mod tests {
 
     #[test]
     fn members_of_a_mode_that_loses_a_merge_go_to_the_winner() {
-        let world = PlaneObstacles {
-            circles: vec![Circle {
-                center: [5.0, 5.0],
-                radius: 1.0,
-            }],
-            ..Default::default()
-        };
-        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        let p = Problem::new(
-            "disc",
-            plane,
-            world,
-            [1.0, 5.0],
-            [9.0, 5.0],
-            PlannerParams::default(),
-        )
-        .unwrap();
+        let p = crate::problem::fixtures::disc(1.0, PlannerParams::default());
         let options = CompressOptions {
             first_batch: 1,
             max_batch: 1,

@@ -412,27 +412,10 @@ mod tests {
     use crate::optimize::Simplifier;
     use crate::problem::PlannerParams;
     use crate::space::Plane;
-    use crate::validity::{Circle, PlaneObstacles};
     use rand::SeedableRng;
 
     fn disc() -> Problem<Plane> {
-        let world = PlaneObstacles {
-            circles: vec![Circle {
-                center: [5.0, 5.0],
-                radius: 1.5,
-            }],
-            ..Default::default()
-        };
-        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        Problem::new(
-            "disc",
-            plane,
-            world,
-            [1.0, 5.0],
-            [9.0, 5.0],
-            PlannerParams::default(),
-        )
-        .unwrap()
+        crate::problem::fixtures::disc(1.5, PlannerParams::default())
     }
 
     #[test]

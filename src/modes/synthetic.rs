@@ -148,28 +148,10 @@ fn perturb<S: StateSpace>(
 mod tests {
     use super::*;
     use crate::problem::PlannerParams;
-    use crate::space::Plane;
-    use crate::validity::{Circle, PlaneObstacles};
 
     #[test]
     fn perturbed_paths_are_valid_keep_their_ends_and_are_reproducible() {
-        let world = PlaneObstacles {
-            circles: vec![Circle {
-                center: [5.0, 5.0],
-                radius: 1.0,
-            }],
-            ..Default::default()
-        };
-        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
-        let p = Problem::new(
-            "disc",
-            plane,
-            world,
-            [1.0, 5.0],
-            [9.0, 5.0],
-            PlannerParams::default(),
-        )
-        .unwrap();
+        let p = crate::problem::fixtures::disc(1.0, PlannerParams::default());
         let modes = vec![
             vec![[1.0, 5.0], [5.0, 7.0], [9.0, 5.0]],
             vec![[1.0, 5.0], [5.0, 3.0], [9.0, 5.0]],

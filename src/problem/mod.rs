@@ -1,6 +1,8 @@
 //! A planning problem: a space, a validity checker, start, goal and parameters.
 
 mod collision_models;
+#[cfg(test)]
+pub(crate) mod fixtures;
 mod params;
 mod planning_problem;
 mod seed_planner;

@@ -97,8 +97,8 @@ impl<S: StateSpace> SparseRoadmap<S> {
             joined: HashSet::new(),
         };
         let (start, goal) = (
-            roadmap.add_vertex(problem, problem.start.clone()),
-            roadmap.add_vertex(problem, problem.goal.clone()),
+            roadmap.add_vertex(problem, problem.start.clone(), true),
+            roadmap.add_vertex(problem, problem.goal.clone(), true),
         );
         if problem.space.distance(&problem.start, &problem.goal) < roadmap.delta
             && problem.check_motion(&problem.start, &problem.goal)
@@ -177,8 +177,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
         proposals: &mut Vec<Vec<S::State>>,
     ) -> Rule {
         if visible.is_empty() {
-            let n = self.add_vertex(problem, q);
-            self.guard[n.index()] = true;
+            self.add_vertex(problem, q, true);
             return Rule::Coverage;
         }
         // Connectivity: one edge to the nearest visible guard of each component.
@@ -192,7 +191,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
             }
         }
         if per_component.len() > 1 {
-            let n = self.add_vertex(problem, q);
+            let n = self.add_vertex(problem, q, false);
             for v in per_component {
                 self.add_edge(problem, n, v);
                 self.propose(problem, n, proposals);
@@ -264,7 +263,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
             self.add_edge(problem, a, b);
             self.propose(problem, a, proposals);
         } else {
-            let n = self.add_vertex(problem, q);
+            let n = self.add_vertex(problem, q, false);
             self.add_edge(problem, n, a);
             self.add_edge(problem, n, b);
             self.propose(problem, n, proposals);
@@ -287,6 +286,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
         // component: once two are known, skip the motion check for guards whose
         // component is already represented (it dominates the cost of a sample).
         let mut visible: Vec<(NodeIndex, f64)> = Vec::with_capacity(near.len());
+        let mut visible_guards = 0;
         let mut roots: Vec<usize> = Vec::new();
         for (v, d) in near {
             let root = self.components.find_immutable(v.index());
@@ -294,12 +294,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
             // interfaces the two nearest visible guards: a connector then matters only
             // as its component's nearest visible vertex.
             let enough = if self.guard_interfaces {
-                !self.guard[v.index()]
-                    || visible
-                        .iter()
-                        .filter(|(v, _)| self.guard[v.index()])
-                        .count()
-                        >= 2
+                !self.guard[v.index()] || visible_guards >= 2
             } else {
                 visible.len() >= 2
             };
@@ -308,6 +303,7 @@ impl<S: StateSpace> SparseRoadmap<S> {
             }
             if problem.check_motion(q, &self.graph[v]) {
                 visible.push((v, d));
+                visible_guards += usize::from(self.guard[v.index()]);
                 if !roots.contains(&root) {
                     roots.push(root);
                 }
@@ -316,11 +312,10 @@ impl<S: StateSpace> SparseRoadmap<S> {
         visible
     }
 
-    /// Add `q` as a connector (a guard when it is the start or the goal); the coverage
-    /// rule marks its vertices guards.
-    fn add_vertex(&mut self, problem: &Problem<S>, q: S::State) -> NodeIndex {
+    /// Add `q` as a guard (start, goal, the coverage rule's vertices) or a connector.
+    fn add_vertex(&mut self, problem: &Problem<S>, q: S::State, guard: bool) -> NodeIndex {
         self.components.push();
-        self.guard.push(self.graph.node_count() < 2);
+        self.guard.push(guard);
         let n = self.graph.add_node(q);
         let graph = &self.graph;
         self.near.add(|a, b| {
@@ -446,25 +441,15 @@ mod tests {
     use super::*;
     use crate::modes::{Estimator, Termination};
     use crate::problem::PlannerParams;
-    use crate::space::Plane;
-    use crate::validity::{Circle, PlaneObstacles};
     use rand::SeedableRng;
 
-    fn disc(interface: InterfaceRule) -> Problem<Plane> {
-        let world = PlaneObstacles {
-            circles: vec![Circle {
-                center: [5.0, 5.0],
-                radius: 1.5,
-            }],
-            ..Default::default()
-        };
-        let plane = Plane::new([[0.0, 10.0], [0.0, 10.0]]).unwrap();
+    fn disc(interface: InterfaceRule) -> Problem<crate::space::Plane> {
         let params = PlannerParams {
             max_failures: Some(500),
             interface: Some(interface),
             ..Default::default()
         };
-        Problem::new("disc", plane, world, [1.0, 5.0], [9.0, 5.0], params).unwrap()
+        crate::problem::fixtures::disc(1.5, params)
     }
 
     /// Interfaces between guards still close the cycle round an obstacle (both classes
