@@ -240,7 +240,8 @@ fn extend<S: StateSpace>(
     } else {
         space.interpolate(&tree.states[near], target, range / d)
     };
-    if !problem.is_valid(&next) || !problem.check_motion(&tree.states[near], &next) {
+    // A motion check covers its end state (`MotionValidity`'s contract).
+    if !problem.check_motion(&tree.states[near], &next) {
         return Extend::Trapped;
     }
     tree.states.push(next);

@@ -208,6 +208,17 @@ impl Arm {
         &self.wraps
     }
 
+    /// Whether `state` has one finite value per coordinate, each within its joint's
+    /// limits (wrapping joints always are): the limits part of an arm's state check.
+    pub fn within_limits(&self, state: &[f64]) -> bool {
+        state.len() == self.dimension()
+            && state
+                .iter()
+                .zip(&self.bounds)
+                .zip(&self.wraps)
+                .all(|((x, [lo, hi]), wraps)| x.is_finite() && (*wraps || (lo..=hi).contains(&x)))
+    }
+
     /// The full configuration template (values of the joints outside the group).
     pub fn template(&self) -> &[f64] {
         &self.template

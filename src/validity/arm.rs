@@ -146,7 +146,7 @@ impl ArmValidity {
 
 impl StateValidity<ArmState> for ArmValidity {
     fn is_valid(&self, state: &ArmState) -> bool {
-        self.limit_violation_fast(state)
+        self.arm.within_limits(state)
             && match &self.simd {
                 Some(simd) => simd.state_free(state),
                 None => self.contact(state).is_none(),
@@ -155,17 +155,5 @@ impl StateValidity<ArmState> for ArmValidity {
 
     fn collision_report(&self, state: &ArmState) -> Option<String> {
         self.describe(state)
-    }
-}
-
-impl ArmValidity {
-    /// `true` when every joint is within its limits (wrapping joints always are).
-    fn limit_violation_fast(&self, state: &ArmState) -> bool {
-        state.len() == self.arm.dimension()
-            && state
-                .iter()
-                .zip(self.arm.bounds())
-                .zip(self.arm.wraps())
-                .all(|((x, [lo, hi]), wraps)| x.is_finite() && (*wraps || (lo..=hi).contains(&x)))
     }
 }

@@ -98,8 +98,22 @@ impl SimdArm {
     /// the segment are checked together, then the rake steps back by one state, so a
     /// collision anywhere is found after few batches.
     pub fn interior_free(&self, a: &[f64], b: &[f64], segments: usize) -> bool {
-        let inner = segments.saturating_sub(1);
-        if inner == 0 {
+        self.rake_free(a, b, segments, segments.saturating_sub(1))
+    }
+
+    /// Whether the states `a + (i / segments)(b − a)` for `i = 1 … segments` touch
+    /// nothing: [`SimdArm::interior_free`] and the end state `b` itself (exactly `b`, in
+    /// the first batch's last lane), so that the end costs no check of its own
+    /// (`segments` of 0 counts as 1: `b` alone).
+    pub fn segment_free(&self, a: &[f64], b: &[f64], segments: usize) -> bool {
+        let segments = segments.max(1);
+        self.rake_free(a, b, segments, segments)
+    }
+
+    /// The rake over the states `1 ..= last` of the segment cut into `segments`
+    /// (`last ≤ segments`; state `segments` is `b`).
+    fn rake_free(&self, a: &[f64], b: &[f64], segments: usize, last: usize) -> bool {
+        if last == 0 {
             return true;
         }
         let arm = &self.arm;
@@ -110,30 +124,32 @@ impl SimdArm {
                 if arm.wraps()[i] { wrap_pi(d) } else { d }
             })
             .collect();
-        let batches = inner.div_ceil(LANES);
+        // State `i` of the segment, coordinate `d`, as the arm interpolates.
+        let coordinate = |i: usize, d: usize| -> f32 {
+            if i == segments {
+                return b[d] as f32;
+            }
+            let x = a[d] + (i as f64 / segments as f64) * deltas[d];
+            let x = if arm.wraps()[d] {
+                wrap_pi(x)
+            } else {
+                let [lo, hi] = arm.bounds()[d];
+                x.clamp(lo, hi)
+            };
+            x as f32
+        };
+        let batches = last.div_ceil(LANES);
         EIGHT.with(|cell| {
             let mut guard = cell.borrow_mut();
             let (q, scratch) = &mut *guard;
             for k in 0..batches {
-                // Lane `l` of batch `k` checks state `(l + 1)·batches − k`.
-                let index = |l: usize| ((l + 1) * batches - k).min(inner);
-                let t = f32x8::from(std::array::from_fn::<f32, LANES, _>(|l| {
-                    (index(l) as f64 / segments as f64) as f32
-                }));
+                // Lane `l` of batch `k` checks state `(l + 1)·batches − k`: the first
+                // batch holds the last state.
+                let index = |l: usize| ((l + 1) * batches - k).min(last);
                 q.clear();
                 for d in 0..dims {
-                    if arm.wraps()[d] {
-                        let lane = |l: usize| {
-                            let x = a[d] + (index(l) as f64 / segments as f64) * deltas[d];
-                            wrap_pi(x) as f32
-                        };
-                        q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
-                    } else {
-                        let [lo, hi] = arm.bounds()[d];
-                        let x =
-                            t.mul_add(f32x8::splat(deltas[d] as f32), f32x8::splat(a[d] as f32));
-                        q.push(x.max(f32x8::splat(lo as f32)).min(f32x8::splat(hi as f32)));
-                    }
+                    let lane = |l: usize| coordinate(index(l), d);
+                    q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
                 }
                 if self.model.collides(&self.scene, q, scratch) {
                     return false;
@@ -144,10 +160,12 @@ impl SimdArm {
     }
 }
 
-/// Discrete motion checks of an arm on its [`SimdArm`]: the segment's end state through
-/// the problem's state validity (limits, then the SIMD state check), the states between
-/// at the resolution in SIMD batches ([`SimdArm::interior_free`]) — the same states
-/// [`MotionValidator`](super::MotionValidator) checks one by one.
+/// Discrete motion checks of an arm on its [`SimdArm`]: the segment's end state's joint
+/// limits, then the states between at the resolution and the end state in SIMD batches
+/// ([`SimdArm::segment_free`]) — the same states
+/// [`MotionValidator`](super::MotionValidator) checks one by one. The end state gets the
+/// arm's own state check (what [`ArmValidity`](super::ArmValidity) with this `SimdArm`
+/// checks), not a separate call to the given state validity: pair it with that one.
 #[derive(Clone, Debug)]
 pub struct RakeMotion {
     simd: Arc<SimdArm>,
@@ -169,11 +187,14 @@ impl MotionValidity<Arm> for RakeMotion {
         a: &ArmState,
         b: &ArmState,
     ) -> bool {
-        if !validity.is_valid(b) {
+        // The end state's check is the arm's (limits, then its spheres), the spheres in
+        // the rake's first batch (`validity` is the same `SimdArm`'s state check).
+        let _ = validity;
+        if !space.within_limits(b) {
             return false;
         }
         let segments = (space.distance(a, b) / self.resolution).ceil() as usize;
-        self.simd.interior_free(a, b, segments)
+        self.simd.segment_free(a, b, segments)
     }
 
     fn resolution(&self) -> f64 {

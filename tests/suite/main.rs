@@ -9,6 +9,7 @@
 mod common;
 
 // The library alone.
+mod certified_modes;
 mod convergence;
 mod homotopy;
 mod keypoints;
