@@ -160,3 +160,120 @@ impl Lanes for f32x8 {
         f32x8::mul_add(self, a, b)
     }
 }
+
+/// Eight `f32` lanes as a plain array, for code compiled with wider vector instructions
+/// than the build's baseline: the compiler vectorizes its lane-wise loops for the target
+/// features of the function they are inlined into (AVX2: one 256-bit instruction per
+/// operation, where [`f32x8`] built for the x86-64 baseline takes two 128-bit ones).
+/// Every operation rounds as [`f32x8`]'s does (`mul_add` is a multiply then an add, not
+/// fused; `sin_cos` is `f32x8`'s), so both give the same answers bit for bit.
+///
+/// ```
+/// use pathmodes::collision::{Lanes, PlainF32x8};
+/// let x = PlainF32x8([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+/// let y = x.mul_add(PlainF32x8::splat(2.0), PlainF32x8::splat(1.0));
+/// assert_eq!(y.0, [1.0, 3.0, 5.0, 7.0, 9.0, 11.0, 13.0, 15.0]);
+/// assert!(x.any_le(PlainF32x8::splat(0.0)));
+/// assert_eq!(x.lane_max(), 7.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(32))]
+pub struct PlainF32x8(pub [f32; 8]);
+
+impl PlainF32x8 {
+    #[inline(always)]
+    fn map2(self, other: Self, f: impl Fn(f32, f32) -> f32) -> Self {
+        let mut out = [0.0; 8];
+        for ((o, a), b) in out.iter_mut().zip(self.0).zip(other.0) {
+            *o = f(a, b);
+        }
+        Self(out)
+    }
+
+    #[inline(always)]
+    fn map(self, f: impl Fn(f32) -> f32) -> Self {
+        Self(self.0.map(f))
+    }
+}
+
+impl Add for PlainF32x8 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, other: Self) -> Self {
+        self.map2(other, |a, b| a + b)
+    }
+}
+
+impl Sub for PlainF32x8 {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, other: Self) -> Self {
+        self.map2(other, |a, b| a - b)
+    }
+}
+
+impl Mul for PlainF32x8 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, other: Self) -> Self {
+        self.map2(other, |a, b| a * b)
+    }
+}
+
+impl Neg for PlainF32x8 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        self.map(|a| -a)
+    }
+}
+
+impl Lanes for PlainF32x8 {
+    const WIDTH: usize = 8;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        Self([x; 8])
+    }
+
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = f32x8::from(self.0).sin_cos();
+        (Self(s.to_array()), Self(c.to_array()))
+    }
+
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        self.map2(other, f32::max)
+    }
+
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        self.map2(other, f32::min)
+    }
+
+    #[inline(always)]
+    fn abs(self) -> Self {
+        self.map(f32::abs)
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        self.map(f32::sqrt)
+    }
+
+    #[inline(always)]
+    fn any_le(self, other: Self) -> bool {
+        // No early exit: a lane-wise compare and one test of the mask.
+        let mut any = false;
+        for (a, b) in self.0.into_iter().zip(other.0) {
+            any |= a <= b;
+        }
+        any
+    }
+
+    #[inline(always)]
+    fn lane_max(self) -> f32 {
+        self.0.into_iter().fold(f32::NEG_INFINITY, f32::max)
+    }
+}

@@ -19,7 +19,7 @@ mod world;
 
 pub use body::{Body, BodyHit};
 pub use broad_phase::BroadPhaseKind;
-pub use lanes::Lanes;
+pub use lanes::{Lanes, PlainF32x8};
 pub use pose::{PoseSpec, RigidPose, to_parry};
 pub use spec::{PlacedShape, ShapeSpec};
 pub use sphere_scene::{Primitive, PrimitiveKind, SphereScene};

@@ -42,15 +42,12 @@ impl Primitive {
     /// in at least one lane (touching counts, as in parry's intersection test).
     #[inline(always)]
     pub fn hits<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> bool {
+        // No closures here: this is inlined into code compiled for AVX2 (see
+        // `SimdArm`), and a closure is a function of its own that need not be.
         let dx = x - T::splat(self.center[0]);
         let dy = y - T::splat(self.center[1]);
         let dz = z - T::splat(self.center[2]);
-        let along = |a: [f32; 3]| {
-            dx.mul_add(
-                T::splat(a[0]),
-                dy.mul_add(T::splat(a[1]), dz * T::splat(a[2])),
-            )
-        };
+        let d = [dx, dy, dz];
         let zero = T::splat(0.0);
         match self.kind {
             PrimitiveKind::Sphere => {
@@ -58,23 +55,22 @@ impl Primitive {
                 (dx * dx + dy * dy + dz * dz).any_le(reach * reach)
             }
             PrimitiveKind::Box => {
-                let outside = |i: usize| {
-                    let d = (along(self.axes[i]).abs() - T::splat(self.half[i])).max(zero);
-                    d * d
-                };
-                (outside(0) + outside(1) + outside(2)).any_le(r * r)
+                let g0 = (along(d, self.axes[0]).abs() - T::splat(self.half[0])).max(zero);
+                let g1 = (along(d, self.axes[1]).abs() - T::splat(self.half[1])).max(zero);
+                let g2 = (along(d, self.axes[2]).abs() - T::splat(self.half[2])).max(zero);
+                (g0 * g0 + g1 * g1 + g2 * g2).any_le(r * r)
             }
             PrimitiveKind::Cylinder => {
-                let u = along(self.axes[0]);
-                let v = along(self.axes[1]);
-                let h = along(self.axes[2]);
+                let u = along(d, self.axes[0]);
+                let v = along(d, self.axes[1]);
+                let h = along(d, self.axes[2]);
                 let radial = ((u * u + v * v).sqrt() - T::splat(self.half[0])).max(zero);
                 let axial = (h.abs() - T::splat(self.half[2])).max(zero);
                 (radial * radial + axial * axial).any_le(r * r)
             }
             PrimitiveKind::Capsule => {
                 let a = self.axes[2];
-                let h = along(a)
+                let h = along(d, a)
                     .max(T::splat(-self.half[2]))
                     .min(T::splat(self.half[2]));
                 let ex = dx - h * T::splat(a[0]);
@@ -85,6 +81,15 @@ impl Primitive {
             }
         }
     }
+}
+
+/// The offset `d` along the unit vector `a`, lane-wise.
+#[inline(always)]
+fn along<T: Lanes>(d: [T; 3], a: [f32; 3]) -> T {
+    d[0].mul_add(
+        T::splat(a[0]),
+        d[1].mul_add(T::splat(a[1]), d[2] * T::splat(a[2])),
+    )
 }
 
 /// The obstacles of a [`World`] as primitives, nearest to the world origin first (a
@@ -169,6 +174,7 @@ impl SphereScene {
     }
 
     /// The primitives, nearest to the origin first.
+    #[inline(always)]
     pub fn primitives(&self) -> &[Primitive] {
         &self.primitives
     }
@@ -182,10 +188,18 @@ impl SphereScene {
     /// no farther from the origin than the sphere reaches.
     #[inline(always)]
     pub fn near<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> impl Iterator<Item = &Primitive> {
-        let reach = (x * x + y * y + z * z).sqrt() + r;
+        let reach = Self::reach(x, y, z, r);
         self.primitives
             .iter()
             .take_while(move |p| T::splat(p.min_distance).any_le(reach))
+    }
+
+    /// How far from the origin the sphere at `(x, y, z)` of radius `r` reaches: the
+    /// primitives it may touch are those whose [`Primitive::min_distance`] is no larger
+    /// in some lane (what [`SphereScene::near`] yields).
+    #[inline(always)]
+    pub fn reach<T: Lanes>(x: T, y: T, z: T, r: T) -> T {
+        (x * x + y * y + z * z).sqrt() + r
     }
 
     /// The world index of the first obstacle the sphere touches in some lane.

@@ -24,6 +24,7 @@ pub struct LanePose<T> {
 
 impl<T: Lanes> LanePose<T> {
     /// The identity in every lane.
+    #[inline(always)]
     pub fn identity() -> Self {
         let (o, l) = (T::splat(0.0), T::splat(1.0));
         Self {
@@ -33,6 +34,7 @@ impl<T: Lanes> LanePose<T> {
     }
 
     /// A constant pose in every lane.
+    #[inline(always)]
     fn splat(c: &Constant) -> Self {
         Self {
             r: c.r.map(T::splat),
@@ -246,7 +248,7 @@ impl SimdKinematics {
     ///
     /// # Panics
     /// When `q` is shorter than [`SimdKinematics::dimension`].
-    #[inline]
+    #[inline(always)]
     pub fn forward<T: Lanes>(&self, q: &[T], frames: &mut Vec<LanePose<T>>) {
         assert!(q.len() >= self.dimension, "a value per state coordinate");
         // Every joint's angle first: their sines and cosines in one go.

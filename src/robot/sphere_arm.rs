@@ -154,7 +154,9 @@ impl SphereArm {
 
     /// Whether the robot at state `q` (a lane value per state coordinate) touches an
     /// obstacle of `scene` or itself, in at least one lane.
-    #[inline]
+    // Always inlined, so that a caller compiled for wider instructions (AVX2, see
+    // `SimdArm`) gets the whole check compiled for them.
+    #[inline(always)]
     pub fn collides<T: Lanes>(
         &self,
         scene: &SphereScene,
@@ -177,17 +179,24 @@ impl SphereArm {
             let [x, y, z] = f.apply(l.bound.c);
             bounds.push([x, y, z]);
             let r = T::splat(l.bound.r);
-            for p in scene.near(x, y, z, r) {
+            // Loops, not iterator adapters: their closures are functions of their own,
+            // which a caller compiled for AVX2 (`SimdArm`) need not get inlined.
+            let reach = SphereScene::reach(x, y, z, r);
+            for p in scene.primitives() {
+                if !T::splat(p.min_distance).any_le(reach) {
+                    break;
+                }
                 if !p.hits(x, y, z, r) {
                     continue;
                 }
                 self.place(k, frames, centers, placed);
-                let hit = self.spheres[l.spheres.clone()]
+                for (s, &[x, y, z]) in self.spheres[l.spheres.clone()]
                     .iter()
                     .zip(&centers[l.spheres.clone()])
-                    .any(|(s, &[x, y, z])| p.hits(x, y, z, T::splat(s.r)));
-                if hit {
-                    return true;
+                {
+                    if p.hits(x, y, z, T::splat(s.r)) {
+                        return true;
+                    }
                 }
             }
         }
@@ -217,6 +226,7 @@ impl SphereArm {
         }
     }
 
+    #[inline(always)]
     fn self_collides<T: Lanes>(
         &self,
         frames: &[LanePose<T>],

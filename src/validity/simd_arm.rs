@@ -3,7 +3,7 @@
 //! the motion validator that uses it.
 
 use super::{MotionValidity, StateValidity};
-use crate::collision::{SphereScene, World};
+use crate::collision::{PlainF32x8, SphereScene, World};
 use crate::robot::{RobotCollider, SphereArm, SphereScratch};
 use crate::space::{Arm, ArmState, StateSpace, wrap_pi};
 use std::cell::RefCell;
@@ -16,6 +16,7 @@ const LANES: usize = 8;
 thread_local! {
     static ONE: RefCell<(Vec<f32>, SphereScratch<f32>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
     static EIGHT: RefCell<(Vec<f32x8>, SphereScratch<f32x8>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
+    static EIGHT_PLAIN: RefCell<(Vec<PlainF32x8>, SphereScratch<PlainF32x8>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
 }
 
 /// The sphere model of an arm among a world of primitives, checked in `f32` SIMD.
@@ -24,11 +25,17 @@ thread_local! {
 /// shapes are all spheres (the `spheres` model) and every obstacle is a sphere, box,
 /// cylinder or capsule. It answers what [`RobotCollider::first_contact`] answers for the
 /// same spheres, up to `f32` rounding at contact (kinematics in `f32` instead of `f64`).
+///
+/// Batches of eight run on 256-bit AVX2 instructions where the processor has them
+/// (detected at run time; the build's baseline is 128-bit SSE2), with the same answers
+/// bit for bit ([`PlainF32x8`]).
 #[derive(Clone, Debug)]
 pub struct SimdArm {
     arm: Arc<Arm>,
     model: SphereArm,
     scene: SphereScene,
+    #[cfg(target_arch = "x86_64")]
+    avx2: Option<pulp::x86::V3>,
 }
 
 impl SimdArm {
@@ -37,16 +44,70 @@ impl SimdArm {
         let scene = SphereScene::from_world(world)?;
         let variables = arm.group().variables(arm.robot());
         let model = SphereArm::new(arm.robot(), collider, &variables, arm.template())?;
-        Some(Self { arm, model, scene })
+        Some(Self {
+            arm,
+            model,
+            scene,
+            #[cfg(target_arch = "x86_64")]
+            avx2: avx2_unless_disabled(),
+        })
+    }
+
+    /// The same path on the build's baseline instructions only (no AVX2 batches), to
+    /// compare the two.
+    pub fn without_avx2(&self) -> Self {
+        Self {
+            #[cfg(target_arch = "x86_64")]
+            avx2: None,
+            ..self.clone()
+        }
+    }
+
+    /// Whether batches of eight run on AVX2.
+    pub fn uses_avx2(&self) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        return self.avx2.is_some();
+        #[cfg(not(target_arch = "x86_64"))]
+        return false;
+    }
+
+    /// Whether the robot collides in at least one of eight configurations, given as
+    /// `lane(d, l)`: coordinate `d` (of `dimension`) of lane `l`.
+    #[inline]
+    fn batch_collides(&self, dimension: usize, lane: impl Fn(usize, usize) -> f32) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(avx2) = self.avx2 {
+            return EIGHT_PLAIN.with(|cell| {
+                let mut guard = cell.borrow_mut();
+                let (q, scratch) = &mut *guard;
+                q.clear();
+                q.extend((0..dimension).map(|d| PlainF32x8(std::array::from_fn(|l| lane(d, l)))));
+                avx2.vectorize(Batch {
+                    model: &self.model,
+                    scene: &self.scene,
+                    q,
+                    scratch,
+                })
+            });
+        }
+        EIGHT.with(|cell| {
+            let mut guard = cell.borrow_mut();
+            let (q, scratch) = &mut *guard;
+            q.clear();
+            q.extend(
+                (0..dimension)
+                    .map(|d| f32x8::from(std::array::from_fn::<f32, LANES, _>(|l| lane(d, l)))),
+            );
+            self.model.collides(&self.scene, q, scratch)
+        })
     }
 
     /// The same path with every robot sphere's radius grown by `margin` (see
     /// [`SphereArm::inflated`]).
     pub fn inflated(&self, margin: f32) -> Self {
         Self {
-            arm: self.arm.clone(),
             model: self.model.inflated(margin),
-            scene: self.scene.clone(),
+            ..self.clone()
         }
     }
 
@@ -78,18 +139,8 @@ impl SimdArm {
     /// When `states` is empty or holds more than eight states.
     pub fn states_free(&self, states: &[&[f64]]) -> bool {
         assert!((1..=LANES).contains(&states.len()), "1 to 8 states");
-        EIGHT.with(|cell| {
-            let mut guard = cell.borrow_mut();
-            let (q, scratch) = &mut *guard;
-            q.clear();
-            let dimension = self.model.kinematics().dimension();
-            #[allow(clippy::needless_range_loop)] // `d` indexes every lane's state
-            for d in 0..dimension {
-                let lane = |l: usize| states[l.min(states.len() - 1)][d] as f32;
-                q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
-            }
-            !self.model.collides(&self.scene, q, scratch)
-        })
+        let dimension = self.model.kinematics().dimension();
+        !self.batch_collides(dimension, |d, l| states[l.min(states.len() - 1)][d] as f32)
     }
 
     /// Whether the states `a + (i / segments)(b − a)` for `i = 1 … segments − 1` (the
@@ -139,24 +190,43 @@ impl SimdArm {
             x as f32
         };
         let batches = last.div_ceil(LANES);
-        EIGHT.with(|cell| {
-            let mut guard = cell.borrow_mut();
-            let (q, scratch) = &mut *guard;
-            for k in 0..batches {
-                // Lane `l` of batch `k` checks state `(l + 1)·batches − k`: the first
-                // batch holds the last state.
-                let index = |l: usize| ((l + 1) * batches - k).min(last);
-                q.clear();
-                for d in 0..dims {
-                    let lane = |l: usize| coordinate(index(l), d);
-                    q.push(f32x8::from(std::array::from_fn::<f32, LANES, _>(lane)));
-                }
-                if self.model.collides(&self.scene, q, scratch) {
-                    return false;
-                }
-            }
-            true
+        (0..batches).all(|k| {
+            // Lane `l` of batch `k` checks state `(l + 1)·batches − k`: the first batch
+            // holds the last state.
+            let index = |l: usize| ((l + 1) * batches - k).min(last);
+            !self.batch_collides(dims, |d, l| coordinate(index(l), d))
         })
+    }
+}
+
+/// AVX2 (x86-64-v3) where the processor has it, unless the environment variable
+/// `PATHMODES_NO_AVX2` is set (to measure the baseline against it: the answers are the
+/// same).
+#[cfg(target_arch = "x86_64")]
+fn avx2_unless_disabled() -> Option<pulp::x86::V3> {
+    if std::env::var_os("PATHMODES_NO_AVX2").is_some() {
+        return None;
+    }
+    pulp::x86::V3::try_new()
+}
+
+/// One batch check as a call that [`pulp`] compiles with AVX2: its body must be inlined
+/// into that call (a closure's is not always), hence a type with an always-inlined `call`.
+#[cfg(target_arch = "x86_64")]
+struct Batch<'a> {
+    model: &'a SphereArm,
+    scene: &'a SphereScene,
+    q: &'a [PlainF32x8],
+    scratch: &'a mut SphereScratch<PlainF32x8>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for Batch<'_> {
+    type Output = bool;
+
+    #[inline(always)]
+    fn call(self) -> bool {
+        self.model.collides(self.scene, self.q, self.scratch)
     }
 }
 

@@ -156,6 +156,13 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
                 .simd()
                 .unwrap_or_else(|| panic!("{scenario}: no SIMD path for a primitive scene"))
                 .clone();
+            assert_eq!(
+                simd.uses_avx2(),
+                cfg!(target_arch = "x86_64") && avx2_detected(),
+                "{scenario}: batches run on AVX2 exactly where the processor has it"
+            );
+            let baseline = simd.without_avx2();
+            assert!(!baseline.uses_avx2());
             let grown = SimdArm::inflated(&simd, TOLERANCE);
             let shrunk = SimdArm::inflated(&simd, -TOLERANCE);
             let arm = validity.arm().clone();
@@ -191,6 +198,12 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
                     let refs: Vec<&[f64]> = batch.iter().map(|s| s.as_slice()).collect();
                     let each = batch.iter().all(|s| simd.state_free(s));
                     assert_eq!(simd.states_free(&refs), each, "{scenario}: a batch of 8");
+                    // AVX2 and the SSE2 baseline round alike: the same answer.
+                    assert_eq!(
+                        baseline.states_free(&refs),
+                        each,
+                        "{scenario}: a batch of 8 without AVX2"
+                    );
                     batch.clear();
                 }
             }
@@ -211,6 +224,11 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
                     let valid = |s: &Vec<f64>| simd.state_free(s);
                     pathmodes::validity::MotionValidity::check(&motion, &*arm, &valid, &a, &b)
                 };
+                assert_eq!(
+                    rake(&simd),
+                    rake(&baseline),
+                    "{scenario}: segment {a:?} → {b:?} with and without AVX2"
+                );
                 if rake(&simd) != want {
                     near += 1;
                     assert!(
@@ -228,6 +246,24 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
             "{name}: {states} states ({colliding} colliding), {segments} segments, {near} within {TOLERANCE} m of contact"
         );
     }
+}
+
+/// Whether this processor has what the sphere path's AVX2 batches need (x86-64-v3:
+/// AVX2, FMA, BMI1/2, LZCNT, POPCNT, SSE4.2), asked independently of the library.
+fn avx2_detected() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::is_x86_feature_detected as has;
+        has!("avx2")
+            && has!("fma")
+            && has!("bmi1")
+            && has!("bmi2")
+            && has!("lzcnt")
+            && has!("popcnt")
+            && has!("sse4.2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    false
 }
 
 /// The problem of one Panda MotionBenchMaker file pair for `robot`.
