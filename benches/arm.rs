@@ -7,14 +7,17 @@
 //!   MotionBenchMaker scene `bookshelf_small_panda/scene0001` — its start state (free, so
 //!   every pair is looked at), and random configurations (a mix of free and colliding).
 //!   Targets: ≤ 20 µs with meshes, ≤ 2 µs with spheres. `spheres` is the SIMD sphere
-//!   path (`f32`; target ≤ 0.3 µs), `spheres_scalar` the same spheres on the scalar
+//!   path (`f32`; target ≤ 0.3 µs), `spheres_sse2` the same with its batches held to
+//!   the build's SSE2 baseline, `spheres_scalar` the same spheres on the scalar
 //!   collider (`f64` kinematics, parry).
 //! - `arm/panda_fk8`: the SIMD sphere path's kinematics of 8 configurations at once
-//!   (`f32x8` lanes; target ≤ 0.5 µs).
-//! - `arm/panda_motion/{spheres,spheres_scalar}/{start,random}`: one motion check of a
-//!   Δ-long segment (Δ = 0.1 of the extent, 10 states at the default resolution) out of
-//!   the start state or a random free state — batched over 8 lanes on `spheres` (the
-//!   rake; target ≤ 3 µs), one by one on `spheres_scalar`.
+//!   (`f32x8` lanes on SSE2; target ≤ 0.5 µs); `arm/panda_fk8/avx2` the same compiled
+//!   for AVX2 (`PlainF32x8` lanes), as the path runs where the processor has it.
+//! - `arm/panda_motion/{spheres,spheres_sse2,spheres_scalar}/{start,random}`: one
+//!   motion check of a Δ-long segment (Δ = 0.1 of the extent, 10 states at the default
+//!   resolution) out of the start state or a random free state — batched over 8 lanes
+//!   on `spheres` (the rake, AVX2 where available; target ≤ 3 µs) and `spheres_sse2`,
+//!   one by one on `spheres_scalar`.
 //!
 //! Times are the benchmark thread's **CPU time** (`CLOCK_THREAD_CPUTIME_ID`), not wall
 //! time, so that other processes on a loaded machine do not count. Run with
@@ -22,7 +25,7 @@
 
 use criterion::measurement::{Measurement, ValueFormatter};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use pathmodes::collision::World;
+use pathmodes::collision::{PlainF32x8, World};
 use pathmodes::io::load_moveit_scene;
 use pathmodes::prelude::*;
 use pathmodes::robot::{
@@ -99,7 +102,10 @@ impl ValueFormatter for Nanoseconds {
 
 /// A file or folder of the repository (the Panda and the MotionBenchMaker problems).
 fn data(relative: &str) -> PathBuf {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
+    // The benchmarks are a package in `benches/`: the repository is one folder up.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(relative);
     assert!(path.exists(), "{} is missing", path.display());
     path
 }
@@ -154,10 +160,32 @@ fn bench_arm(c: &mut Criterion<CpuTime>) {
             black_box(&frames);
         })
     });
+    // The same on AVX2 (as the sphere path's batches run where the processor has it).
+    #[cfg(target_arch = "x86_64")]
+    if let Some(avx2) = pulp::x86::V3::try_new() {
+        let plain: Vec<Vec<PlainF32x8>> = lanes
+            .iter()
+            .map(|q| q.iter().map(|l| PlainF32x8(l.to_array())).collect())
+            .collect();
+        let mut frames = Vec::new();
+        let mut k = 0;
+        group.bench_function("panda_fk8/avx2", |b| {
+            b.iter(|| {
+                k = (k + 1) % plain.len();
+                avx2.vectorize(Forward8 {
+                    fk: &fk,
+                    q: black_box(&plain[k]),
+                    frames: &mut frames,
+                });
+                black_box(&frames);
+            })
+        });
+    }
     let models = [
         ("meshes", CollisionModel::Meshes { exact: false }),
         ("exact_meshes", CollisionModel::Meshes { exact: true }),
         ("spheres", CollisionModel::Spheres),
+        ("spheres_sse2", CollisionModel::Spheres),
         ("spheres_scalar", CollisionModel::Spheres),
     ];
     let delta = 0.1 * arm.maximum_extent();
@@ -173,9 +201,12 @@ fn bench_arm(c: &mut Criterion<CpuTime>) {
         if name == "spheres_scalar" {
             validity = validity.without_simd();
         }
+        if name == "spheres_sse2" {
+            validity = validity.without_avx2();
+        }
         assert_eq!(
             validity.simd().is_some(),
-            name == "spheres",
+            name.starts_with("spheres") && name != "spheres_scalar",
             "{name}: the SIMD path"
         );
         assert!(validity.is_valid(&start), "{name}: the start state is free");
@@ -233,6 +264,24 @@ fn bench_arm(c: &mut Criterion<CpuTime>) {
         }
     }
     group.finish();
+}
+
+/// Forward kinematics of eight configurations as a call compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+struct Forward8<'a> {
+    fk: &'a SimdKinematics,
+    q: &'a [PlainF32x8],
+    frames: &'a mut Vec<pathmodes::robot::LanePose<PlainF32x8>>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for Forward8<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn call(self) {
+        self.fk.forward(self.q, self.frames);
+    }
 }
 
 criterion_group! {

@@ -58,7 +58,7 @@ fn hundred_boxes(rng: &mut PlannerRng) -> Vec<PlacedShape> {
 /// The Panda's link 3 collision mesh (robots/panda), scaled 1.5×.
 fn mesh_file() -> (PathBuf, [f64; 3]) {
     let real =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/panda/meshes/collision/link3.obj");
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/panda/meshes/collision/link3.obj");
     assert!(real.exists(), "{} is missing", real.display());
     (real, [1.5; 3])
 }

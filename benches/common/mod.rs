@@ -18,8 +18,9 @@ pub const WORLDS: &[&str] = &[
 
 /// The problem of `worlds/<name>.toml`.
 pub fn world(name: &str) -> AnyProblem {
+    // The benchmarks are a package in `benches/`: the worlds are one folder up.
     let file = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("worlds")
+        .join("../worlds")
         .join(format!("{name}.toml"));
     load_problem(&file)
         .unwrap_or_else(|e| panic!("{}: {e}", file.display()))

@@ -80,6 +80,13 @@ impl ArmValidity {
         self
     }
 
+    /// The same checks with the SIMD path's batches on the build's baseline instructions
+    /// ([`SimdArm::without_avx2`]): the same answers, to measure one against the other.
+    pub fn without_avx2(mut self) -> Self {
+        self.simd = self.simd.map(|s| Arc::new(s.without_avx2()));
+        self
+    }
+
     /// The SIMD sphere path, when states are checked on it.
     pub fn simd(&self) -> Option<&Arc<SimdArm>> {
         self.simd.as_ref()
