@@ -4,7 +4,7 @@
 
 use super::{MotionValidity, StateValidity};
 use crate::collision::{PlainF32x8, SphereScene, World};
-use crate::robot::{RobotCollider, SphereArm, SphereScratch};
+use crate::robot::{MAX_JOINTS, RobotCollider, SphereArm, SphereScratch};
 use crate::space::{Arm, ArmState, StateSpace, wrap_pi};
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -175,26 +175,37 @@ impl SimdArm {
                 if arm.wraps()[i] { wrap_pi(d) } else { d }
             })
             .collect();
-        // State `i` of the segment, coordinate `d`, as the arm interpolates.
-        let coordinate = |i: usize, d: usize| -> f32 {
-            if i == segments {
-                return b[d] as f32;
-            }
-            let x = a[d] + (i as f64 / segments as f64) * deltas[d];
-            let x = if arm.wraps()[d] {
-                wrap_pi(x)
-            } else {
-                let [lo, hi] = arm.bounds()[d];
-                x.clamp(lo, hi)
-            };
-            x as f32
-        };
+        let (wraps, bounds) = (arm.wraps(), arm.bounds());
+        // A state coordinate per joint of the kinematics (at most `MAX_JOINTS`).
+        assert!(
+            dims <= MAX_JOINTS,
+            "a SimdArm has at most {MAX_JOINTS} coordinates"
+        );
+        let mut lanes = [[0.0f32; LANES]; MAX_JOINTS];
         let batches = last.div_ceil(LANES);
         (0..batches).all(|k| {
-            // Lane `l` of batch `k` checks state `(l + 1)·batches − k`: the first batch
-            // holds the last state.
-            let index = |l: usize| ((l + 1) * batches - k).min(last);
-            !self.batch_collides(dims, |d, l| coordinate(index(l), d))
+            // Lane `l` of batch `k` checks state `(l + 1)·batches − k` (the first batch
+            // holds the last state), as the arm interpolates; state `segments` is `b`.
+            for l in 0..LANES {
+                let i = ((l + 1) * batches - k).min(last);
+                if i == segments {
+                    for d in 0..dims {
+                        lanes[d][l] = b[d] as f32;
+                    }
+                    continue;
+                }
+                let t = i as f64 / segments as f64;
+                for d in 0..dims {
+                    let x = a[d] + t * deltas[d];
+                    let [lo, hi] = bounds[d];
+                    lanes[d][l] = if wraps[d] {
+                        wrap_pi(x)
+                    } else {
+                        x.clamp(lo, hi)
+                    } as f32;
+                }
+            }
+            !self.batch_collides(dims, |d, l| lanes[d][l])
         })
     }
 }
