@@ -186,6 +186,7 @@ impl SimdArm {
         (0..batches).all(|k| {
             // Lane `l` of batch `k` checks state `(l + 1)·batches − k` (the first batch
             // holds the last state), as the arm interpolates; state `segments` is `b`.
+            #[allow(clippy::needless_range_loop)] // `lanes[d][l]`: coordinate-major
             for l in 0..LANES {
                 let i = ((l + 1) * batches - k).min(last);
                 if i == segments {
