@@ -265,13 +265,12 @@ impl MotionValidity<Arm> for RakeMotion {
     fn check(
         &self,
         space: &Arm,
-        validity: &dyn StateValidity<ArmState>,
+        _validity: &dyn StateValidity<ArmState>,
         a: &ArmState,
         b: &ArmState,
     ) -> bool {
         // The end state's check is the arm's (limits, then its spheres), the spheres in
         // the rake's first batch (`validity` is the same `SimdArm`'s state check).
-        let _ = validity;
         if !space.within_limits(b) {
             return false;
         }

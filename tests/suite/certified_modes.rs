@@ -6,7 +6,7 @@
 
 use crate::common;
 
-use common::arm::mbm_problems;
+use common::arm::{assert_modes_free, certified_run, mbm_problems};
 use pathmodes::io::{AnyProblem, ArmRobot, RobotFiles};
 use pathmodes::modes::{Mode, certify_modes, first_collision};
 use pathmodes::optimize::Simplifier;
@@ -44,7 +44,7 @@ fn arm_problem(robot: &ArmRobot, scene: &Path, request: &Path) -> Result<Problem
 
 /// `modes` (of a problem of `searched`) collide nowhere on `meshes`' problem of the same
 /// files: every state and every segment, at the search's resolution.
-fn assert_free_on_meshes(meshes: &Problem<Arm>, modes: &[Mode<Arm>], what: &str) {
+fn assert_paths_free_on_meshes(meshes: &Problem<Arm>, modes: &[Mode<Arm>], what: &str) {
     for (k, mode) in modes.iter().enumerate() {
         assert!(
             meshes.check_path(&mode.path),
@@ -66,7 +66,7 @@ struct FirstPaths {
 }
 
 /// RRT-Connect's first path of every MotionBenchMaker problem of `name` (seed 1, on the
-/// spheres, at most 1 s), certified by [`certify_modes`], then checked on the meshes.
+/// spheres, within its default sample budget), certified by [`certify_modes`], then checked on the meshes.
 fn first_paths_on_the_meshes(name: &str) -> FirstPaths {
     let (searched, meshes) = robots(name);
     let problems = mbm_problems(name);
@@ -96,10 +96,10 @@ fn first_paths_on_the_meshes(name: &str) -> FirstPaths {
                                 continue;
                             }
                         };
-                        let rrt = RrtConnect {
-                            time_limit: Some(1.0),
-                            ..RrtConnect::default()
-                        };
+                        // A sample budget, not a clock: the same paths on a loaded
+                        // machine (a 1 s limit left 6 Panda problems unsolved under
+                        // a concurrent build).
+                        let rrt = RrtConnect::default();
                         let Some(path) = rrt.plan(&p, &mut PlannerRng::seed_from_u64(1)) else {
                             t.unsolved += 1;
                             continue;
@@ -113,7 +113,7 @@ fn first_paths_on_the_meshes(name: &str) -> FirstPaths {
                         t.passed += usize::from(check.repaired == 0 && check.dropped == 0);
                         let on_meshes = arm_problem(meshes, scene, request)
                             .unwrap_or_else(|e| panic!("{what}: not a problem on the meshes: {e}"));
-                        assert_free_on_meshes(&on_meshes, &modes, &what);
+                        assert_paths_free_on_meshes(&on_meshes, &modes, &what);
                     }
                     t
                 })
@@ -137,7 +137,7 @@ fn first_paths_on_the_meshes(name: &str) -> FirstPaths {
 #[test]
 fn panda_first_paths_are_free_on_the_meshes_once_certified() {
     let t = first_paths_on_the_meshes("panda");
-    // Every problem is valid; RRT-Connect solves nearly all within its 1 s (the cages
+    // Every problem is valid; RRT-Connect solves nearly all within its 100 000 samples (the cages
     // are the slow ones; the bar is 99.5 %).
     assert_eq!(t.invalid, 0, "{t:?}");
     assert!(t.unsolved * 200 <= t.problems, "{t:?}");
@@ -153,7 +153,7 @@ fn panda_first_paths_are_free_on_the_meshes_once_certified() {
 fn ur5_first_paths_are_free_on_the_meshes_once_certified() {
     let t = first_paths_on_the_meshes("ur5");
     // A few UR5 goals are in collision on the meshes (rejected on both models); of the
-    // rest RRT-Connect solves at least 99 % within its 1 s.
+    // rest RRT-Connect solves at least 99 % within its 100 000 samples.
     assert!(t.invalid <= 7, "{t:?}");
     assert!(t.unsolved * 100 <= t.problems - t.invalid, "{t:?}");
     assert!(t.repaired > 0, "{t:?}");
@@ -184,40 +184,9 @@ fn every_mode_of_20_runs_is_free_on_the_meshes() {
         for (scenario, scene, request) in picked {
             let what = format!("{name} {scenario} {}", request.display());
             let loaded = searched.moveit_problem(scene, request, None).unwrap();
-            let mut params = loaded.problem.params().clone();
-            params.time_limit = Some(1.0);
-            let set = loaded
-                .problem
-                .run(&pathmodes::pipeline::RunOptions {
-                    params: Some(params),
-                    ..Default::default()
-                })
-                .unwrap();
-            let collision = set
-                .collision
-                .as_ref()
-                .expect("an arm result says its models");
-            assert_eq!(collision.searched, "spheres", "{what}");
-            assert_eq!(
-                collision.certified.as_deref(),
-                Some("convex-parts"),
-                "{what}"
-            );
-            assert!(!set.modes.is_empty(), "{what}: no mode");
-            repaired += collision.repaired;
-            let on_meshes = arm_problem(&meshes, scene, request).unwrap();
-            for (k, mode) in set.modes.iter().enumerate() {
-                let states: Vec<_> = mode
-                    .states
-                    .iter()
-                    .map(|c| on_meshes.space.state_from_coordinates(c).unwrap())
-                    .collect();
-                assert!(
-                    on_meshes.check_path(&states),
-                    "{what}: returned mode {k} collides with the meshes: {:?}",
-                    first_collision(&on_meshes, &states)
-                );
-            }
+            let set = certified_run(&loaded.problem, &what);
+            repaired += set.collision.as_ref().map_or(0, |c| c.repaired);
+            assert_modes_free(&arm_problem(&meshes, scene, request).unwrap(), &set, &what);
             runs += 1;
             modes += set.modes.len();
         }

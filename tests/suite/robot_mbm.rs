@@ -295,37 +295,13 @@ fn sphere_searched_panda_modes_are_free_on_the_meshes() {
     let mut repaired = 0;
     for (scenario, index) in [("bookshelf_small_panda", 1), ("table_under_pick_panda", 2)] {
         let problem = panda_problem(&robot, scenario, index);
-        let mut params = problem.params().clone();
-        params.time_limit = Some(1.0);
-        let set = problem
-            .run(&pathmodes::pipeline::RunOptions {
-                params: Some(params),
-                ..Default::default()
-            })
-            .unwrap();
-        let collision = set
-            .collision
-            .as_ref()
-            .expect("an arm result says its models");
-        assert_eq!(collision.searched, "spheres");
-        assert_eq!(collision.certified.as_deref(), Some("convex-parts"));
-        repaired += collision.repaired;
-        assert!(!set.modes.is_empty(), "{scenario} {index}: no mode");
+        let what = format!("{scenario} {index}");
+        let set = common::arm::certified_run(&problem, &what);
+        repaired += set.collision.as_ref().map_or(0, |c| c.repaired);
         let AnyProblem::Arm(check) = panda_problem(&meshes, scenario, index) else {
             panic!("not an arm problem");
         };
-        for (k, mode) in set.modes.iter().enumerate() {
-            let states: Vec<_> = mode
-                .states
-                .iter()
-                .map(|c| check.space.state_from_coordinates(c).unwrap())
-                .collect();
-            assert!(
-                check.check_path(&states),
-                "{scenario} {index}: mode {k} collides with the meshes: {:?}",
-                pathmodes::modes::first_collision(&check, &states)
-            );
-        }
+        common::arm::assert_modes_free(&check, &set, &what);
     }
     // The certification had something to do (else this test would show nothing).
     assert!(repaired > 0, "no mode was repaired");

@@ -127,3 +127,50 @@ pub fn mbm_problems(robot: &str) -> Vec<(String, PathBuf, PathBuf)> {
     }
     out
 }
+
+/// `problem` run for 1 s on its default model; asserts that the result says it searched
+/// on the spheres and certified on `convex-parts`, and found at least one mode.
+pub fn certified_run(problem: &pathmodes::io::AnyProblem, what: &str) -> pathmodes::modes::ModeSet {
+    let mut params = problem.params().clone();
+    params.time_limit = Some(1.0);
+    let set = problem
+        .run(&pathmodes::pipeline::RunOptions {
+            params: Some(params),
+            ..Default::default()
+        })
+        .unwrap();
+    let collision = set
+        .collision
+        .as_ref()
+        .expect("an arm result says its models");
+    assert_eq!(collision.searched, "spheres", "{what}");
+    assert_eq!(
+        collision.certified.as_deref(),
+        Some("convex-parts"),
+        "{what}"
+    );
+    assert!(!set.modes.is_empty(), "{what}: no mode");
+    set
+}
+
+/// Every mode of `set` is free on `meshes` (a problem of the same files on a mesh model),
+/// state by state and segment by segment.
+pub fn assert_modes_free(
+    meshes: &pathmodes::problem::Problem<Arm>,
+    set: &pathmodes::modes::ModeSet,
+    what: &str,
+) {
+    use pathmodes::space::StateSpace;
+    for (k, mode) in set.modes.iter().enumerate() {
+        let states: Vec<_> = mode
+            .states
+            .iter()
+            .map(|c| meshes.space.state_from_coordinates(c).unwrap())
+            .collect();
+        assert!(
+            meshes.check_path(&states),
+            "{what}: mode {k} collides with the meshes: {:?}",
+            pathmodes::modes::first_collision(meshes, &states)
+        );
+    }
+}
