@@ -3,10 +3,11 @@
 //! The sphere kinematics ([`SphereArm`](crate::robot::SphereArm)) and the sphere-scene
 //! tests ([`SphereScene`](super::SphereScene)) are written once over this trait: with
 //! `f32` they check one configuration, with [`f32x8`] eight at once (a batch of
-//! configurations, e.g. the states of a motion spread over the lanes).
+//! configurations, e.g. the states of a motion spread over the lanes); [`f32x4`] holds
+//! four spheres of one configuration (the single-state check).
 
 use std::ops::{Add, Mul, Neg, Sub};
-use wide::f32x8;
+use wide::{f32x4, f32x8};
 
 /// One `f32` or a vector of `f32` lanes, with lane-wise arithmetic.
 ///
@@ -158,6 +159,57 @@ impl Lanes for f32x8 {
     #[inline(always)]
     fn mul_add(self, a: Self, b: Self) -> Self {
         f32x8::mul_add(self, a, b)
+    }
+}
+
+impl Lanes for f32x4 {
+    const WIDTH: usize = 4;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        f32x4::splat(x)
+    }
+
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f32x4::sin_cos(self)
+    }
+
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        f32x4::max(self, other)
+    }
+
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        f32x4::min(self, other)
+    }
+
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32x4::abs(self)
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f32x4::sqrt(self)
+    }
+
+    #[inline(always)]
+    fn any_le(self, other: Self) -> bool {
+        self.simd_le(other).any()
+    }
+
+    #[inline(always)]
+    fn lane_max(self) -> f32 {
+        self.to_array()
+            .into_iter()
+            .fold(f32::NEG_INFINITY, f32::max)
+    }
+
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        f32x4::mul_add(self, a, b)
     }
 }
 

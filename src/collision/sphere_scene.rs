@@ -42,6 +42,15 @@ impl Primitive {
     /// in at least one lane (touching counts, as in parry's intersection test).
     #[inline(always)]
     pub fn hits<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> bool {
+        let (gap, reach) = self.contact(x, y, z, r);
+        gap.any_le(reach)
+    }
+
+    /// The contact test of [`Primitive::hits`] before its comparison: a lane's sphere
+    /// touches the primitive where the first value is at most the second (squared
+    /// distances), so a caller can tell which lanes do.
+    #[inline(always)]
+    pub fn contact<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> (T, T) {
         // No closures here: this is inlined into code compiled for AVX2 (see
         // `SimdArm`), and a closure is a function of its own that need not be.
         let dx = x - T::splat(self.center[0]);
@@ -52,13 +61,13 @@ impl Primitive {
         match self.kind {
             PrimitiveKind::Sphere => {
                 let reach = r + T::splat(self.half[0]);
-                (dx * dx + dy * dy + dz * dz).any_le(reach * reach)
+                (dx * dx + dy * dy + dz * dz, reach * reach)
             }
             PrimitiveKind::Box => {
                 let g0 = (along(d, self.axes[0]).abs() - T::splat(self.half[0])).max(zero);
                 let g1 = (along(d, self.axes[1]).abs() - T::splat(self.half[1])).max(zero);
                 let g2 = (along(d, self.axes[2]).abs() - T::splat(self.half[2])).max(zero);
-                (g0 * g0 + g1 * g1 + g2 * g2).any_le(r * r)
+                (g0 * g0 + g1 * g1 + g2 * g2, r * r)
             }
             PrimitiveKind::Cylinder => {
                 let u = along(d, self.axes[0]);
@@ -66,7 +75,7 @@ impl Primitive {
                 let h = along(d, self.axes[2]);
                 let radial = ((u * u + v * v).sqrt() - T::splat(self.half[0])).max(zero);
                 let axial = (h.abs() - T::splat(self.half[2])).max(zero);
-                (radial * radial + axial * axial).any_le(r * r)
+                (radial * radial + axial * axial, r * r)
             }
             PrimitiveKind::Capsule => {
                 let a = self.axes[2];
@@ -77,7 +86,7 @@ impl Primitive {
                 let ey = dy - h * T::splat(a[1]);
                 let ez = dz - h * T::splat(a[2]);
                 let reach = r + T::splat(self.half[0]);
-                (ex * ex + ey * ey + ez * ez).any_le(reach * reach)
+                (ex * ex + ey * ey + ez * ez, reach * reach)
             }
         }
     }

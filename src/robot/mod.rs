@@ -23,5 +23,5 @@ pub use link_shapes::{CollisionModel, LinkShape, pose_to_parry};
 pub use mesh_path::resolve_mesh_path;
 pub use model::{Joint, JointKind, JointLimits, Link, LinkCollision, LinkGeometry, Mimic, Robot};
 pub use simd_fk::{LanePose, MAX_JOINTS, SimdKinematics};
-pub use sphere_arm::{SphereArm, SphereScratch};
+pub use sphere_arm::{OneScratch, SphereArm, SphereScratch};
 pub use srdf::{Srdf, SrdfGroup};

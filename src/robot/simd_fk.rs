@@ -12,6 +12,7 @@ use super::kinematics::joint_transform;
 use super::model::{JointKind, Robot};
 use crate::collision::Lanes;
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use wide::f32x4;
 
 /// A rigid pose with lane values: rotation `r` (row-major 3×3) and translation `t`.
 #[derive(Clone, Copy, Debug)]
@@ -103,6 +104,58 @@ struct MovingJoint {
     prismatic: bool,
 }
 
+/// A rigid pose of one configuration as three rows `[r_i0, r_i1, r_i2, t_i]` of its
+/// 3 × 4 matrix, four lanes each: the single-state path's form (a pose product is 12
+/// vector operations instead of 45 scalar ones).
+pub(crate) type RowPose = [f32x4; 3];
+
+/// The identity as rows.
+#[inline(always)]
+fn row_identity() -> RowPose {
+    [
+        f32x4::from([1.0, 0.0, 0.0, 0.0]),
+        f32x4::from([0.0, 1.0, 0.0, 0.0]),
+        f32x4::from([0.0, 0.0, 1.0, 0.0]),
+    ]
+}
+
+/// A [`MovingJoint`]'s constant pose in row form, with what its joint motion needs.
+#[derive(Clone, Copy, Debug)]
+struct RowJoint {
+    /// `before` as rows.
+    before: RowPose,
+    /// Rows with their first two lanes swapped: a turn by `θ` about `z` is
+    /// `before · Rz(θ)`, row `k` = `before_k · [c, c, 1, 1] + swapped_k · [s, −s, 0, 0]`.
+    swapped: RowPose,
+    /// Rows `[0, 0, 0, r_k2]`: a slide by `θ` along `z` adds `θ` times them.
+    axis: RowPose,
+}
+
+impl RowJoint {
+    fn of(c: &Constant) -> Self {
+        let row = |k: usize| [c.r[3 * k], c.r[3 * k + 1], c.r[3 * k + 2], c.t[k]];
+        Self {
+            before: std::array::from_fn(|k| f32x4::from(row(k))),
+            swapped: std::array::from_fn(|k| {
+                let [a, b, z, t] = row(k);
+                f32x4::from([b, a, z, t])
+            }),
+            axis: std::array::from_fn(|k| f32x4::from([0.0, 0.0, 0.0, row(k)[2]])),
+        }
+    }
+}
+
+/// `a · b` for poses in row form.
+#[inline(always)]
+fn compose_rows(a: &RowPose, b: &RowPose) -> RowPose {
+    let e3 = f32x4::from([0.0, 0.0, 0.0, 1.0]);
+    std::array::from_fn(|i| {
+        let [a0, a1, a2, _] = a[i].to_array();
+        // Two sums of two: a shorter chain of dependent additions.
+        (f32x4::splat(a0) * b[0] + f32x4::splat(a1) * b[1]) + (f32x4::splat(a2) * b[2] + a[i] * e3)
+    })
+}
+
 /// Forward kinematics of a planning group's joint frames (see the module docs), with
 /// the pose of every link as a constant pose in one of them.
 ///
@@ -133,6 +186,8 @@ struct MovingJoint {
 #[derive(Clone, Debug)]
 pub struct SimdKinematics {
     joints: Vec<MovingJoint>,
+    /// The joints' constant poses in row form (the single-state path).
+    rows: Vec<RowJoint>,
     /// Per link: its joint frame (0 is the root's) and its pose in that frame.
     links: Vec<(usize, Isometry3<f64>)>,
     dimension: usize,
@@ -210,8 +265,10 @@ impl SimdKinematics {
             .into_iter()
             .map(|a| a.unwrap_or((0, Isometry3::identity())))
             .collect();
+        let rows = joints.iter().map(|j| RowJoint::of(&j.before)).collect();
         Some(Self {
             joints,
+            rows,
             links,
             dimension: variables.len(),
         })
@@ -286,6 +343,80 @@ impl SimdKinematics {
     }
 }
 
+impl SimdKinematics {
+    /// The world pose of every joint frame at one configuration `q`, in row form, into
+    /// `frames` (what [`SimdKinematics::forward`] gives with `f32` lanes, up to
+    /// rounding).
+    #[inline(always)]
+    pub(crate) fn forward_rows(&self, q: &[f32], frames: &mut Vec<RowPose>) {
+        assert!(q.len() >= self.dimension, "a value per state coordinate");
+        let mut theta = [0.0f32; MAX_JOINTS];
+        for (k, j) in self.joints.iter().enumerate() {
+            theta[k] = q[j.state] * j.multiplier + j.offset;
+        }
+        // Sines and cosines eight at a time, on whole fixed-size blocks (a copy of a
+        // slice of run-time length is a library call).
+        let (mut sin, mut cos) = ([0.0f32; MAX_JOINTS], [0.0f32; MAX_JOINTS]);
+        for block in 0..self.joints.len().div_ceil(8) {
+            let at = 8 * block;
+            let mut lanes = [0.0f32; 8];
+            lanes.copy_from_slice(&theta[at..at + 8]);
+            let (s, c) = sin_cos8(lanes);
+            sin[at..at + 8].copy_from_slice(&s);
+            cos[at..at + 8].copy_from_slice(&c);
+        }
+        frames.clear();
+        frames.push(row_identity());
+        for (k, (j, rows)) in self.joints.iter().zip(&self.rows).enumerate() {
+            let moved: RowPose = if j.prismatic {
+                let t = f32x4::splat(theta[k]);
+                std::array::from_fn(|i| rows.before[i] + rows.axis[i] * t)
+            } else {
+                let (s, c) = (sin[k], cos[k]);
+                let cc = f32x4::from([c, c, 1.0, 1.0]);
+                let ss = f32x4::from([s, -s, 0.0, 0.0]);
+                std::array::from_fn(|i| rows.before[i] * cc + rows.swapped[i] * ss)
+            };
+            let pose = if j.parent == 0 {
+                moved
+            } else {
+                compose_rows(&frames[j.parent], &moved)
+            };
+            frames.push(pose);
+        }
+    }
+}
+
+/// Sine and cosine of eight angles (|x| < 10⁵), within 2·10⁻⁷ of the exact values:
+/// Cephes' single-precision polynomials after a three-part reduction by π/2, written
+/// as plain lane-wise loops without branches, so that the compiler vectorizes them for
+/// the instructions of the function they are inlined into (one 256-bit pass on AVX2).
+#[inline(always)]
+fn sin_cos8(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
+    // 1.5 · 2²³: adding it rounds to the nearest integer n, held in the low bits of the
+    // sum's mantissa (so n mod 4, the quadrant, is its bits & 3).
+    const ROUND: f32 = 12_582_912.0;
+    let (mut sin, mut cos) = ([0.0f32; 8], [0.0f32; 8]);
+    for l in 0..8 {
+        let t = x[l] * std::f32::consts::FRAC_2_PI + ROUND;
+        let quadrant = t.to_bits();
+        let j = t - ROUND;
+        let r = ((x[l] - j * 1.570_312_5) - j * 4.837_513e-4) - j * 7.549_79e-8;
+        let z = r * r;
+        let s = r + r * z * (-1.666_665_5e-1 + z * (8.332_161e-3 + z * -1.951_529_6e-4));
+        let c =
+            1.0 - 0.5 * z + z * z * (4.166_664_6e-2 + z * (-1.388_731_6e-3 + z * 2.443_315_7e-5));
+        // Odd quadrants swap the two; quadrants 2, 3 negate the sine, 1, 2 the cosine:
+        // bit operations, so that the loop has no branch.
+        let swap = 0u32.wrapping_sub(quadrant & 1);
+        let (sb, cb) = (s.to_bits(), c.to_bits());
+        let (sb, cb) = ((sb & !swap) | (cb & swap), (cb & !swap) | (sb & swap));
+        sin[l] = f32::from_bits(sb ^ ((quadrant & 2) << 30));
+        cos[l] = f32::from_bits(cb ^ ((quadrant.wrapping_add(1) & 2) << 30));
+    }
+    (sin, cos)
+}
+
 /// The most moving joints a [`SimdKinematics`] takes (a planning group of a real arm has
 /// fewer than 20).
 pub const MAX_JOINTS: usize = 16;
@@ -296,4 +427,28 @@ fn z_to(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
         // `axis` is −z: half a turn about x.
         UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sin_cos8;
+
+    /// The eight-lane sine and cosine agree with the standard library's over the
+    /// angles a joint takes and well beyond.
+    #[test]
+    fn sin_cos8_is_within_two_tenths_of_a_micro() {
+        let mut worst = 0.0f64;
+        for k in -40_000..40_000 {
+            let base = k as f32 * 1e-3;
+            let x = std::array::from_fn(|l| base + l as f32 * 1.3e-4);
+            let (s, c) = sin_cos8(x);
+            for l in 0..8 {
+                let (es, ec) = f64::from(x[l]).sin_cos();
+                worst = worst
+                    .max((f64::from(s[l]) - es).abs())
+                    .max((f64::from(c[l]) - ec).abs());
+            }
+        }
+        assert!(worst < 2e-7, "worst error {worst:e}");
+    }
 }

@@ -5,6 +5,11 @@ use super::collider::RobotCollider;
 use super::model::Robot;
 use super::simd_fk::{LanePose, SimdKinematics};
 use crate::collision::{Lanes, SphereScene};
+use single::{BoundChunk, Chunk, PairChunk};
+
+mod single;
+
+pub use single::OneScratch;
 
 /// A sphere in a joint frame: centre and radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,6 +29,8 @@ struct SphereLink {
     bound: Sphere,
     /// Its spheres, a range of [`SphereArm::spheres`].
     spheres: std::ops::Range<usize>,
+    /// The same spheres four at a time, a range of [`SphereArm::chunks`].
+    chunks: std::ops::Range<usize>,
 }
 
 /// Buffers of one query (joint frames and link bounding-sphere centres); keep one per
@@ -63,6 +70,12 @@ pub struct SphereArm {
     kinematics: SimdKinematics,
     links: Vec<SphereLink>,
     spheres: Vec<Sphere>,
+    /// Every link's spheres in chunks of four (the single-configuration check).
+    chunks: Vec<Chunk>,
+    /// The links' bounding spheres four at a time (the single-configuration check).
+    bound_chunks: Vec<BoundChunk>,
+    /// The self pairs four at a time (the single-configuration check).
+    pair_chunks: Vec<PairChunk>,
     pairs: Vec<(usize, usize)>,
 }
 
@@ -86,6 +99,7 @@ impl SphereArm {
         let kinematics = SimdKinematics::try_new(robot, variables, template)?;
         let mut links = Vec::new();
         let mut spheres = Vec::new();
+        let mut chunks = Vec::new();
         let mut index = vec![usize::MAX; robot.links().len()];
         for (link, slot) in index.iter_mut().enumerate() {
             let shapes = collider.link_shapes(link);
@@ -102,22 +116,29 @@ impl SphereArm {
                 spheres.push(Sphere { c, r });
             }
             *slot = links.len();
+            let first_chunk = chunks.len();
+            chunks.extend(Chunk::of(&spheres[start..]));
             links.push(SphereLink {
                 link,
                 frame,
                 bound: bounding(&spheres[start..]),
                 spheres: start..spheres.len(),
+                chunks: first_chunk..chunks.len(),
             });
         }
-        let pairs = collider
+        let pairs: Vec<(usize, usize)> = collider
             .self_pairs()
             .iter()
             .map(|&(a, b)| (index[a], index[b]))
             .collect();
+        let radii: Vec<f32> = links.iter().map(|l| l.bound.r).collect();
         Some(Self {
             kinematics,
+            bound_chunks: BoundChunk::of(&radii),
+            pair_chunks: PairChunk::of(&pairs, &radii),
             links,
             spheres,
+            chunks,
             pairs,
         })
     }
@@ -131,9 +152,13 @@ impl SphereArm {
         };
         let mut out = self.clone();
         out.spheres = self.spheres.iter().map(grow).collect();
+        out.chunks = self.chunks.iter().map(|c| c.inflated(margin)).collect();
         for l in &mut out.links {
             l.bound = grow(&l.bound);
         }
+        let radii: Vec<f32> = out.links.iter().map(|l| l.bound.r).collect();
+        out.bound_chunks = BoundChunk::of(&radii);
+        out.pair_chunks = PairChunk::of(&out.pairs, &radii);
         out
     }
 

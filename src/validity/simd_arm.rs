@@ -4,7 +4,7 @@
 
 use super::{MotionValidity, StateValidity};
 use crate::collision::{PlainF32x8, SphereScene, World};
-use crate::robot::{MAX_JOINTS, RobotCollider, SphereArm, SphereScratch};
+use crate::robot::{MAX_JOINTS, OneScratch, RobotCollider, SphereArm, SphereScratch};
 use crate::space::{Arm, ArmState, StateSpace, wrap_pi};
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -14,7 +14,7 @@ use wide::f32x8;
 const LANES: usize = 8;
 
 thread_local! {
-    static ONE: RefCell<(Vec<f32>, SphereScratch<f32>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
+    static ONE: RefCell<(Vec<f32>, OneScratch)> = const { RefCell::new((Vec::new(), OneScratch::new())) };
     static EIGHT: RefCell<(Vec<f32x8>, SphereScratch<f32x8>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
     static EIGHT_PLAIN: RefCell<(Vec<PlainF32x8>, SphereScratch<PlainF32x8>)> = const { RefCell::new((Vec::new(), SphereScratch::new())) };
 }
@@ -128,7 +128,16 @@ impl SimdArm {
             let (q, scratch) = &mut *guard;
             q.clear();
             q.extend(state.iter().map(|&x| x as f32));
-            !self.model.collides(&self.scene, q, scratch)
+            #[cfg(target_arch = "x86_64")]
+            if let Some(avx2) = self.avx2 {
+                return !avx2.vectorize(One {
+                    model: &self.model,
+                    scene: &self.scene,
+                    q,
+                    scratch,
+                });
+            }
+            !self.model.state_collides(&self.scene, q, scratch)
         })
     }
 
@@ -239,6 +248,25 @@ impl pulp::NullaryFnOnce for Batch<'_> {
     #[inline(always)]
     fn call(self) -> bool {
         self.model.collides(self.scene, self.q, self.scratch)
+    }
+}
+
+/// One single-state check as a call compiled with AVX2 (see [`Batch`]).
+#[cfg(target_arch = "x86_64")]
+struct One<'a> {
+    model: &'a SphereArm,
+    scene: &'a SphereScene,
+    q: &'a [f32],
+    scratch: &'a mut OneScratch,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for One<'_> {
+    type Output = bool;
+
+    #[inline(always)]
+    fn call(self) -> bool {
+        self.model.state_collides(self.scene, self.q, self.scratch)
     }
 }
 

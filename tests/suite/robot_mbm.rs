@@ -177,6 +177,12 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
                 };
                 let scalar = validity.contact(&s).is_none();
                 let fast = simd.state_free(&s);
+                // The single-state check rounds alike with and without AVX2.
+                assert_eq!(
+                    baseline.state_free(&s),
+                    fast,
+                    "{scenario}: {s:?} without AVX2"
+                );
                 if scalar != fast {
                     near += 1;
                     assert!(
@@ -194,14 +200,26 @@ fn simd_spheres_agree_with_the_scalar_spheres() {
                 colliding += usize::from(!scalar);
                 batch.push(s);
                 if batch.len() == 8 {
-                    // Eight lanes at once: in collision exactly when some lane is.
+                    // Eight lanes at once: in collision exactly when some lane is (the
+                    // single-state check rounds its own way: up to the tolerance).
                     let refs: Vec<&[f64]> = batch.iter().map(|s| s.as_slice()).collect();
                     let each = batch.iter().all(|s| simd.state_free(s));
-                    assert_eq!(simd.states_free(&refs), each, "{scenario}: a batch of 8");
+                    let together = simd.states_free(&refs);
+                    if together != each {
+                        near += 1;
+                        assert!(
+                            if each {
+                                shrunk.states_free(&refs)
+                            } else {
+                                !grown.states_free(&refs)
+                            },
+                            "{scenario}: a batch of 8 disagrees with its states beyond {TOLERANCE} m"
+                        );
+                    }
                     // AVX2 and the SSE2 baseline round alike: the same answer.
                     assert_eq!(
                         baseline.states_free(&refs),
-                        each,
+                        together,
                         "{scenario}: a batch of 8 without AVX2"
                     );
                     batch.clear();
