@@ -5,7 +5,7 @@ use super::collider::RobotCollider;
 use super::model::Robot;
 use super::simd_fk::{LanePose, SimdKinematics};
 use crate::collision::{Lanes, SphereScene};
-use single::{BoundChunk, Chunk, PairChunk};
+use single::{BoundChunk, Chunk, PairRow};
 
 mod single;
 
@@ -74,8 +74,8 @@ pub struct SphereArm {
     chunks: Vec<Chunk>,
     /// The links' bounding spheres four at a time (the single-configuration check).
     bound_chunks: Vec<BoundChunk>,
-    /// The self pairs four at a time (the single-configuration check).
-    pair_chunks: Vec<PairChunk>,
+    /// The self pairs by link and chunk of partners (the single-configuration check).
+    pair_rows: Vec<PairRow>,
     pairs: Vec<(usize, usize)>,
 }
 
@@ -132,10 +132,12 @@ impl SphereArm {
             .map(|&(a, b)| (index[a], index[b]))
             .collect();
         let radii: Vec<f32> = links.iter().map(|l| l.bound.r).collect();
+        let bounds: Vec<Sphere> = links.iter().map(|l| l.bound).collect();
+        let frames: Vec<usize> = links.iter().map(|l| l.frame).collect();
         Some(Self {
             kinematics,
-            bound_chunks: BoundChunk::of(&radii),
-            pair_chunks: PairChunk::of(&pairs, &radii),
+            bound_chunks: BoundChunk::of(&bounds, &frames),
+            pair_rows: PairRow::of(&pairs, &radii),
             links,
             spheres,
             chunks,
@@ -157,8 +159,10 @@ impl SphereArm {
             l.bound = grow(&l.bound);
         }
         let radii: Vec<f32> = out.links.iter().map(|l| l.bound.r).collect();
-        out.bound_chunks = BoundChunk::of(&radii);
-        out.pair_chunks = PairChunk::of(&out.pairs, &radii);
+        let bounds: Vec<Sphere> = out.links.iter().map(|l| l.bound).collect();
+        let frames: Vec<usize> = out.links.iter().map(|l| l.frame).collect();
+        out.bound_chunks = BoundChunk::of(&bounds, &frames);
+        out.pair_rows = PairRow::of(&out.pairs, &radii);
         out
     }
 

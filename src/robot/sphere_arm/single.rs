@@ -46,53 +46,71 @@ impl Chunk {
     }
 }
 
-/// Four links' bounding-sphere radii, and which of the four lanes are links (the last
-/// chunk repeats the last link).
+/// Four links' bounding spheres: their joint frames, centres in them and radii, and
+/// which of the four lanes are links (the last chunk repeats the last link).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct BoundChunk {
+    frames: [usize; 4],
+    c: [f32x4; 3],
     r: f32x4,
     lanes: u32,
 }
 
 impl BoundChunk {
-    /// The bounding spheres' radii `radii` in chunks of four.
-    pub(super) fn of(radii: &[f32]) -> Vec<Self> {
-        radii
-            .chunks(4)
-            .map(|c| Self {
-                r: f32x4::from([0, 1, 2, 3].map(|k| c[k.min(c.len() - 1)])),
-                lanes: (1u32 << c.len()) - 1,
+    /// The bounding spheres `bounds` (each in joint frame `frames[k]`) in chunks of four.
+    pub(super) fn of(bounds: &[Sphere], frames: &[usize]) -> Vec<Self> {
+        (0..bounds.len().div_ceil(4))
+            .map(|j| {
+                let at = |lane: usize| (4 * j + lane).min(bounds.len() - 1);
+                let lanes = |f: &dyn Fn(&Sphere) -> f32| f32x4::from([0, 1, 2, 3].map(|l| f(&bounds[at(l)])));
+                Self {
+                    frames: [0, 1, 2, 3].map(|l| frames[at(l)]),
+                    c: [lanes(&|s| s.c[0]), lanes(&|s| s.c[1]), lanes(&|s| s.c[2])],
+                    r: lanes(&|s| s.r),
+                    lanes: (1u32 << (bounds.len() - 4 * j).min(4)) - 1,
+                }
             })
             .collect()
     }
 }
 
-/// Four link pairs checked for self-collision: their links and the squared distance
-/// within which their bounding spheres meet (the last chunk repeats the last pair).
+/// The self pairs of one link `a` with up to four links of one chunk of links: `a`'s
+/// bounding sphere against theirs in one test.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct PairChunk {
-    a: [usize; 4],
-    b: [usize; 4],
+pub(super) struct PairRow {
+    a: usize,
+    chunk: usize,
+    /// The lanes of the chunk that are `a`'s partners.
+    partners: u32,
+    /// The squared distance within which `a`'s bound meets each lane's.
     reach2: f32x4,
-    lanes: u32,
 }
 
-impl PairChunk {
-    /// `pairs` (indices of links whose bounding radii are `radii`) in chunks of four.
+impl PairRow {
+    /// `pairs` (indices of links whose bounding radii are `radii`) as rows.
     pub(super) fn of(pairs: &[(usize, usize)], radii: &[f32]) -> Vec<Self> {
-        pairs
-            .chunks(4)
-            .map(|c| {
-                let at = |k: usize| c[k.min(c.len() - 1)];
-                let reach = |k: usize| radii[at(k).0] + radii[at(k).1];
-                Self {
-                    a: [0, 1, 2, 3].map(|k| at(k).0),
-                    b: [0, 1, 2, 3].map(|k| at(k).1),
-                    reach2: f32x4::from([0, 1, 2, 3].map(|k| reach(k) * reach(k))),
-                    lanes: (1u32 << c.len()) - 1,
+        let mut rows: Vec<Self> = Vec::new();
+        for &(a, b) in pairs {
+            let (chunk, lane) = (b / 4, b % 4);
+            let at = match rows.iter().position(|r| r.a == a && r.chunk == chunk) {
+                Some(at) => at,
+                None => {
+                    rows.push(Self {
+                        a,
+                        chunk,
+                        partners: 0,
+                        reach2: f32x4::splat(0.0),
+                    });
+                    rows.len() - 1
                 }
-            })
-            .collect()
+            };
+            let row = &mut rows[at];
+            row.partners |= 1 << lane;
+            let mut reach2 = row.reach2.to_array();
+            reach2[lane] = (radii[a] + radii[b]).powi(2);
+            row.reach2 = f32x4::from(reach2);
+        }
+        rows
     }
 }
 
@@ -103,9 +121,9 @@ type Placed = [f32x4; 3];
 #[derive(Clone, Debug, Default)]
 pub struct OneScratch {
     frames: Vec<RowPose>,
-    /// The links' bounding-sphere centres, one coordinate per array, padded to a
-    /// multiple of four by repeating the last link's.
-    bounds: [Vec<f32>; 3],
+    /// The links' bounding-sphere centres four links at a time (x, y, z; the last
+    /// chunk repeats the last link).
+    bounds: Vec<[f32x4; 3]>,
     centers: Vec<Placed>,
     placed: Vec<bool>,
 }
@@ -115,17 +133,17 @@ impl OneScratch {
     pub const fn new() -> Self {
         Self {
             frames: Vec::new(),
-            bounds: [Vec::new(), Vec::new(), Vec::new()],
+            bounds: Vec::new(),
             centers: Vec::new(),
             placed: Vec::new(),
         }
     }
 }
 
-/// The point `p` of a joint frame in world coordinates (`m` the frame's rows).
+/// Link `k`'s bounding-sphere centre (in world coordinates).
 #[inline(always)]
-fn apply(m: &[[f32; 4]; 3], p: [f32; 3]) -> [f32; 3] {
-    std::array::from_fn(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3])
+fn bound_of(bounds: &[[f32x4; 3]], k: usize) -> [f32; 3] {
+    bounds[k / 4].map(|v| v.to_array()[k % 4])
 }
 
 impl SphereArm {
@@ -175,29 +193,20 @@ impl SphereArm {
         placed.clear();
         placed.resize(self.links.len(), false);
         centers.resize(self.chunks.len(), [f32x4::splat(0.0); 3]);
-        let padded = 4 * self.bound_chunks.len();
-        for b in bounds.iter_mut() {
-            b.resize(padded, 0.0);
-        }
-        for (k, l) in self.links.iter().enumerate() {
-            let m = frames[l.frame].map(|row| row.to_array());
-            let c = apply(&m, l.bound.c);
-            for (b, c) in bounds.iter_mut().zip(c) {
-                b[k] = c;
-            }
-        }
-        if let Some(last) = self.links.len().checked_sub(1) {
-            for b in bounds.iter_mut() {
-                let v = b[last];
-                b[last + 1..].fill(v);
-            }
+        // The bounds' centres four links at a time: row i of their four frames,
+        // transposed, holds coordinate i's coefficients lane by lane.
+        bounds.clear();
+        for chunk in &self.bound_chunks {
+            let [f0, f1, f2, f3] = chunk.frames.map(|f| &frames[f]);
+            let c = &chunk.c;
+            bounds.push(std::array::from_fn(|i| {
+                let [k0, k1, k2, k3] = f32x4::transpose([f0[i], f1[i], f2[i], f3[i]]);
+                (k0 * c[0] + k1 * c[1]) + (k2 * c[2] + k3)
+            }));
         }
         // Four links' bounds against each obstacle they may reach, then a hit link's
         // spheres against that obstacle.
-        for (j, chunk) in self.bound_chunks.iter().enumerate() {
-            let lanes =
-                |b: &[f32]| f32x4::from([b[4 * j], b[4 * j + 1], b[4 * j + 2], b[4 * j + 3]]);
-            let (x, y, z) = (lanes(&bounds[0]), lanes(&bounds[1]), lanes(&bounds[2]));
+        for (j, (chunk, &[x, y, z])) in self.bound_chunks.iter().zip(bounds.iter()).enumerate() {
             let reach = SphereScene::reach(x, y, z, chunk.r).lane_max();
             for p in scene.primitives() {
                 if p.min_distance > reach {
@@ -258,34 +267,21 @@ impl SphereArm {
     fn state_self_collides(
         &self,
         frames: &[RowPose],
-        bounds: &[Vec<f32>; 3],
+        bounds: &[[f32x4; 3]],
         centers: &mut [Placed],
         placed: &mut [bool],
     ) -> bool {
-        let [bxs, bys, bzs] = bounds;
-        // The pairs' bounding spheres four pairs at a time; the spheres of the pairs
+        // One link's bound against four partners' at a time; the spheres of the pairs
         // whose bounds meet.
-        for chunk in &self.pair_chunks {
-            let gather =
-                |v: &[f32], i: &[usize; 4]| f32x4::from([v[i[0]], v[i[1]], v[i[2]], v[i[3]]]);
-            let dx = gather(bxs, &chunk.a) - gather(bxs, &chunk.b);
-            let dy = gather(bys, &chunk.a) - gather(bys, &chunk.b);
-            let dz = gather(bzs, &chunk.a) - gather(bzs, &chunk.b);
-            let mut meet = (dx * dx + dy * dy + dz * dz)
-                .simd_le(chunk.reach2)
-                .to_bitmask()
-                & chunk.lanes;
+        for row in &self.pair_rows {
+            let [x, y, z] = bounds[row.chunk];
+            let [ax, ay, az] = bound_of(bounds, row.a).map(f32x4::splat);
+            let (dx, dy, dz) = (x - ax, y - ay, z - az);
+            let mut meet = (dx * dx + dy * dy + dz * dz).simd_le(row.reach2).to_bitmask() & row.partners;
             while meet != 0 {
-                let lane = meet.trailing_zeros() as usize;
+                let b = 4 * row.chunk + meet.trailing_zeros() as usize;
                 meet &= meet - 1;
-                if self.pair_collides(
-                    chunk.a[lane],
-                    chunk.b[lane],
-                    frames,
-                    bounds,
-                    centers,
-                    placed,
-                ) {
+                if self.pair_collides(row.a, b, frames, bounds, centers, placed) {
                     return true;
                 }
             }
@@ -300,16 +296,15 @@ impl SphereArm {
         a: usize,
         b: usize,
         frames: &[RowPose],
-        bounds: &[Vec<f32>; 3],
+        bounds: &[[f32x4; 3]],
         centers: &mut [Placed],
         placed: &mut [bool],
     ) -> bool {
-        let [bxs, bys, bzs] = bounds;
         let (la, lb) = (&self.links[a], &self.links[b]);
         self.place_chunks(a, frames, centers, placed);
         self.place_chunks(b, frames, centers, placed);
         // Link a's spheres that reach into b's bound, each against all of b's.
-        let [bx, by, bz] = [bxs[b], bys[b], bzs[b]].map(f32x4::splat);
+        let [bx, by, bz] = bound_of(bounds, b).map(f32x4::splat);
         let br = f32x4::splat(lb.bound.r);
         for (ca, pa) in self.chunks[la.chunks.clone()]
             .iter()
