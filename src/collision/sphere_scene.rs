@@ -35,6 +35,11 @@ pub struct Primitive {
     /// A lower bound of the distance from the world origin to the primitive: a sphere
     /// whose farthest point from the origin is nearer cannot touch it.
     pub min_distance: f32,
+    /// The smallest corner of a box around the primitive (world axes; a sphere that
+    /// does not reach into it cannot touch the primitive).
+    pub lo: [f32; 3],
+    /// The largest corner of that box.
+    pub hi: [f32; 3],
 }
 
 impl Primitive {
@@ -44,6 +49,24 @@ impl Primitive {
     pub fn hits<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> bool {
         let (gap, reach) = self.contact(x, y, z, r);
         gap.any_le(reach)
+    }
+
+    /// Whether the sphere at `(x, y, z)` of radius `r` reaches into the primitive's box
+    /// ([`Primitive::lo`], [`Primitive::hi`]) in at least one lane: a cheaper test, the
+    /// same for every kind, that [`Primitive::hits`] implies.
+    #[inline(always)]
+    pub fn box_reached<T: Lanes>(&self, x: T, y: T, z: T, r: T) -> bool {
+        let zero = T::splat(0.0);
+        let gx = (T::splat(self.lo[0]) - x)
+            .max(x - T::splat(self.hi[0]))
+            .max(zero);
+        let gy = (T::splat(self.lo[1]) - y)
+            .max(y - T::splat(self.hi[1]))
+            .max(zero);
+        let gz = (T::splat(self.lo[2]) - z)
+            .max(z - T::splat(self.hi[2]))
+            .max(zero);
+        (gx * gx + gy * gy + gz * gz).any_le(r * r)
     }
 
     /// The contact test of [`Primitive::hits`] before its comparison: a lane's sphere
@@ -167,6 +190,10 @@ impl SphereScene {
             } else {
                 return None;
             };
+            // parry's box of the shape, grown by a hair so that rounding never makes it
+            // tighter than the primitive's own test.
+            let aabb = shape.compute_aabb(&o.pose);
+            let slack = |v: f32| 1e-5 * (1.0 + v.abs());
             let mut p = Primitive {
                 kind,
                 obstacle,
@@ -174,6 +201,8 @@ impl SphereScene {
                 axes,
                 half,
                 min_distance: 0.0,
+                lo: [aabb.mins.x, aabb.mins.y, aabb.mins.z].map(|v| v - slack(v)),
+                hi: [aabb.maxs.x, aabb.maxs.y, aabb.maxs.z].map(|v| v + slack(v)),
             };
             p.min_distance = distance_from_origin(&p);
             primitives.push(p);
@@ -312,6 +341,11 @@ mod tests {
                 if ours {
                     let reach = (c.iter().map(|v| v * v).sum::<f32>()).sqrt() + r;
                     assert!(p.min_distance <= reach, "{p:?} hit beyond its distance");
+                    assert!(
+                        (0..3).all(|k| c[k] + r >= p.lo[k] && c[k] - r <= p.hi[k]),
+                        "{p:?} hit outside its box"
+                    );
+                    assert!(p.box_reached(c[0], c[1], c[2], r), "{p:?}: its box missed");
                 }
             }
         }

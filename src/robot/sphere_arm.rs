@@ -215,7 +215,7 @@ impl SphereArm {
                 if !T::splat(p.min_distance).any_le(reach) {
                     break;
                 }
-                if !p.hits(x, y, z, r) {
+                if !p.box_reached(x, y, z, r) || !p.hits(x, y, z, r) {
                     continue;
                 }
                 self.place(k, frames, centers, placed);

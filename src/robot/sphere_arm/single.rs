@@ -62,7 +62,9 @@ impl BoundChunk {
         (0..bounds.len().div_ceil(4))
             .map(|j| {
                 let at = |lane: usize| (4 * j + lane).min(bounds.len() - 1);
-                let lanes = |f: &dyn Fn(&Sphere) -> f32| f32x4::from([0, 1, 2, 3].map(|l| f(&bounds[at(l)])));
+                let lanes = |f: &dyn Fn(&Sphere) -> f32| {
+                    f32x4::from([0, 1, 2, 3].map(|l| f(&bounds[at(l)])))
+                };
                 Self {
                     frames: [0, 1, 2, 3].map(|l| frames[at(l)]),
                     c: [lanes(&|s| s.c[0]), lanes(&|s| s.c[1]), lanes(&|s| s.c[2])],
@@ -208,11 +210,23 @@ impl SphereArm {
         // spheres against that obstacle.
         for (j, (chunk, &[x, y, z])) in self.bound_chunks.iter().zip(bounds.iter()).enumerate() {
             let reach = SphereScene::reach(x, y, z, chunk.r).lane_max();
+            let r = chunk.r;
+            let (low, high) = ([x - r, y - r, z - r], [x + r, y + r, z + r]);
             for p in scene.primitives() {
                 if p.min_distance > reach {
                     break;
                 }
-                let (gap, limit) = p.contact(x, y, z, chunk.r);
+                // The primitive's box first: one test for every kind, and most miss.
+                let apart = (high[0].simd_lt(f32x4::splat(p.lo[0]))
+                    | low[0].simd_gt(f32x4::splat(p.hi[0])))
+                    | (high[1].simd_lt(f32x4::splat(p.lo[1]))
+                        | low[1].simd_gt(f32x4::splat(p.hi[1])))
+                    | (high[2].simd_lt(f32x4::splat(p.lo[2]))
+                        | low[2].simd_gt(f32x4::splat(p.hi[2])));
+                if apart.to_bitmask() & chunk.lanes == chunk.lanes {
+                    continue;
+                }
+                let (gap, limit) = p.contact(x, y, z, r);
                 let mut hit = gap.simd_le(limit).to_bitmask() & chunk.lanes;
                 while hit != 0 {
                     let k = 4 * j + hit.trailing_zeros() as usize;
@@ -277,7 +291,10 @@ impl SphereArm {
             let [x, y, z] = bounds[row.chunk];
             let [ax, ay, az] = bound_of(bounds, row.a).map(f32x4::splat);
             let (dx, dy, dz) = (x - ax, y - ay, z - az);
-            let mut meet = (dx * dx + dy * dy + dz * dz).simd_le(row.reach2).to_bitmask() & row.partners;
+            let mut meet = (dx * dx + dy * dy + dz * dz)
+                .simd_le(row.reach2)
+                .to_bitmask()
+                & row.partners;
             while meet != 0 {
                 let b = 4 * row.chunk + meet.trailing_zeros() as usize;
                 meet &= meet - 1;
