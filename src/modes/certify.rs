@@ -46,6 +46,11 @@ pub struct CollisionCheck {
     /// cheaper one of the result.
     #[serde(default)]
     pub merged: usize,
+    /// Paths planned afresh on the certifying model, start to goal, because every mode
+    /// of the search was dropped (1 or 0): the problem is not reported unsolved for a
+    /// gap only the search's model has.
+    #[serde(default)]
+    pub replanned: usize,
     /// Seconds the certification took (after the estimator's own run).
     #[serde(default)]
     pub time_s: f64,
@@ -70,8 +75,8 @@ enum Outcome<S: StateSpace> {
     Passed(Mode<S>),
     /// Repaired on the certifying model.
     Repaired(Mode<S>),
-    /// Not repairable; what the original path collides with.
-    Dropped(String),
+    /// Not repairable; its id and what the original path collides with.
+    Dropped(u64, String),
 }
 
 /// Certify `modes` (cheapest first, as the estimator returns them) with `problem`'s
@@ -81,8 +86,10 @@ enum Outcome<S: StateSpace> {
 /// the last free waypoint before it and the next free one after, the whole path then
 /// optimized with the certifying model's checks and checked whole again — or else
 /// dropped, with a warning naming the mode and what it collides with. A repaired mode
-/// that has become the same mode as a cheaper kept one is left out too. The kept modes
-/// come back cheapest first.
+/// that has become the same mode as a cheaper kept one is left out too. When every mode
+/// was dropped, one path is planned start to goal on the certifying model itself (as a
+/// repair of the bare segment) and returned instead, with a warning. The kept modes come
+/// back cheapest first.
 ///
 /// Modes are certified in parallel, each with random streams drawn from the problem's
 /// seed and the mode's id, and the budgets are counts: the result is the same at any
@@ -114,6 +121,7 @@ pub fn certify_modes<S: StateSpace>(
                     Outcome::Repaired(repaired)
                 }
                 None => Outcome::Dropped(
+                    mode.id,
                     first_collision(&strict, &mode.path)
                         .unwrap_or_else(|| "a collision the report could not place".into()),
                 ),
@@ -125,6 +133,7 @@ pub fn certify_modes<S: StateSpace>(
         certified: Some(certifier.model.clone()),
         ..Default::default()
     };
+    let mut dropped_id = None;
     for (rank, outcome) in outcomes.into_iter().enumerate() {
         match outcome {
             Outcome::Passed(mode) => modes.push(mode),
@@ -148,7 +157,8 @@ pub fn certify_modes<S: StateSpace>(
                     None => modes.push(mode),
                 }
             }
-            Outcome::Dropped(what) => {
+            Outcome::Dropped(id, what) => {
+                dropped_id.get_or_insert(id);
                 check.dropped += 1;
                 check.warnings.push(format!(
                     "mode {rank} of the search (searched on {}) collides with the {} model \
@@ -156,6 +166,25 @@ pub fn certify_modes<S: StateSpace>(
                     models.searched, certifier.model
                 ));
             }
+        }
+    }
+    // Every mode dropped: rather than no path, one planned on the certifying model
+    // itself (a repair of the bare start-goal segment: RRT-Connect, then the optimizer),
+    // under the id of the cheapest dropped mode.
+    if let (true, Some(id)) = (modes.is_empty(), dropped_id) {
+        let ends = [problem.start.clone(), problem.goal.clone()];
+        let seed = problem.params.seed ^ 0x5eed_0f_a11_d40d;
+        if let Some((path, iterations, converged)) = repair(&strict, optimizer, &ends, seed) {
+            let mut mode = Mode::new(problem, id, path, step);
+            mode.iterations = iterations;
+            mode.converged = converged;
+            check.replanned += 1;
+            check.warnings.push(format!(
+                "every mode of the search was dropped: planned one on the {} model instead \
+                 (cost {:.4})",
+                certifier.model, mode.cost
+            ));
+            modes.push(mode);
         }
     }
     modes.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.id.cmp(&b.id)));

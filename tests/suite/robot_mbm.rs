@@ -325,6 +325,41 @@ fn sphere_searched_panda_modes_are_free_on_the_meshes() {
     assert!(repaired > 0, "no mode was repaired");
 }
 
+/// A search whose every mode the meshes reject still returns a path: on
+/// `cage_panda/0001` with seed 2 the sphere search converges on one mode through a gap
+/// the Panda's fifth link does not fit on `convex-parts`, its repair fails, and a path is
+/// planned on `convex-parts` itself instead of reporting the problem unsolved.
+#[test]
+fn a_search_whose_modes_all_collide_on_the_meshes_plans_on_them() {
+    use pathmodes::io::AnyProblem;
+    let files = RobotFiles::find_in(&common::data("robots/panda")).unwrap();
+    let robot = ArmRobot::load(&files, None).unwrap();
+    let meshes = ArmRobot::load(&files, Some("convex-parts")).unwrap();
+    let problem = panda_problem(&robot, "cage_panda", 1);
+    let mut params = problem.params().clone();
+    params.seed = 2;
+    params.time_limit = Some(30.0);
+    let set = problem
+        .run(&pathmodes::pipeline::RunOptions {
+            params: Some(params),
+            ..Default::default()
+        })
+        .unwrap();
+    let c = set
+        .collision
+        .as_ref()
+        .expect("an arm result says its models");
+    assert!(
+        c.dropped >= 1 && c.replanned == 1,
+        "the case this test is for did not arise (the search or its repair changed?): {c:?}"
+    );
+    assert_eq!(set.modes.len(), 1, "{c:?}");
+    let AnyProblem::Arm(check) = panda_problem(&meshes, "cage_panda", 1) else {
+        panic!("not an arm problem");
+    };
+    common::arm::assert_modes_free(&check, &set, "cage_panda 1, seed 2");
+}
+
 /// A named model keeps its meaning: the search and the returned modes are on it alone,
 /// and the result says nothing certified them.
 #[test]

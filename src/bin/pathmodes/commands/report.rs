@@ -9,12 +9,17 @@ pub fn collision_note(c: &CollisionCheck) -> String {
     match &c.certified {
         None => format!("searched on {}, not certified", c.searched),
         Some(model) => format!(
-            "searched on {}, certified on {model}: {} repaired, {} dropped{}",
+            "searched on {}, certified on {model}: {} repaired, {} dropped{}{}",
             c.searched,
             c.repaired,
             c.dropped,
             if c.merged > 0 {
                 format!(", {} merged", c.merged)
+            } else {
+                String::new()
+            },
+            if c.replanned > 0 {
+                format!(", {} planned on {model}", c.replanned)
             } else {
                 String::new()
             }
