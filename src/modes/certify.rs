@@ -173,7 +173,7 @@ pub fn certify_modes<S: StateSpace>(
     // under the id of the cheapest dropped mode.
     if let (true, Some(id)) = (modes.is_empty(), dropped_id) {
         let ends = [problem.start.clone(), problem.goal.clone()];
-        let seed = problem.params.seed ^ 0x5eed_0f_a11_d40d;
+        let seed = problem.params.seed ^ 0x0005_eed0_fa11_d40d;
         if let Some((path, iterations, converged)) = repair(&strict, optimizer, &ends, seed) {
             let mut mode = Mode::new(problem, id, path, step);
             mode.iterations = iterations;
