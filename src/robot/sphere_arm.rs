@@ -64,7 +64,9 @@ impl<T> SphereScratch<T> {
 /// the bounding sphere against the scene's primitives within its reach and only on a
 /// hit the link's own spheres, then the self pairs the same way, and stops at the
 /// first contact. With [`f32x8`](wide::f32x8) lanes it answers whether *any* of the
-/// eight configurations collides.
+/// eight configurations collides. One configuration has a check of its own,
+/// [`SphereArm::state_collides`], with each link's spheres (and four links' bounds) in
+/// [`f32x4`](wide::f32x4) lanes instead.
 #[derive(Clone, Debug)]
 pub struct SphereArm {
     kinematics: SimdKinematics,
