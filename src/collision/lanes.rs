@@ -111,107 +111,64 @@ impl Lanes for f32 {
     }
 }
 
-impl Lanes for f32x8 {
-    const WIDTH: usize = 8;
+/// [`Lanes`] for a vector type of `wide`, each operation its own.
+macro_rules! wide_lanes {
+    ($t:ident, $width:expr) => {
+        impl Lanes for $t {
+            const WIDTH: usize = $width;
 
-    #[inline(always)]
-    fn splat(x: f32) -> Self {
-        f32x8::splat(x)
-    }
+            #[inline(always)]
+            fn splat(x: f32) -> Self {
+                $t::splat(x)
+            }
 
-    #[inline(always)]
-    fn sin_cos(self) -> (Self, Self) {
-        f32x8::sin_cos(self)
-    }
+            #[inline(always)]
+            fn sin_cos(self) -> (Self, Self) {
+                $t::sin_cos(self)
+            }
 
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        f32x8::max(self, other)
-    }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                $t::max(self, other)
+            }
 
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        f32x8::min(self, other)
-    }
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                $t::min(self, other)
+            }
 
-    #[inline(always)]
-    fn abs(self) -> Self {
-        f32x8::abs(self)
-    }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                $t::abs(self)
+            }
 
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        f32x8::sqrt(self)
-    }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                $t::sqrt(self)
+            }
 
-    #[inline(always)]
-    fn any_le(self, other: Self) -> bool {
-        self.simd_le(other).any()
-    }
+            #[inline(always)]
+            fn any_le(self, other: Self) -> bool {
+                self.simd_le(other).any()
+            }
 
-    #[inline(always)]
-    fn lane_max(self) -> f32 {
-        self.to_array()
-            .into_iter()
-            .fold(f32::NEG_INFINITY, f32::max)
-    }
+            #[inline(always)]
+            fn lane_max(self) -> f32 {
+                self.to_array()
+                    .into_iter()
+                    .fold(f32::NEG_INFINITY, f32::max)
+            }
 
-    #[inline(always)]
-    fn mul_add(self, a: Self, b: Self) -> Self {
-        f32x8::mul_add(self, a, b)
-    }
+            #[inline(always)]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                $t::mul_add(self, a, b)
+            }
+        }
+    };
 }
 
-impl Lanes for f32x4 {
-    const WIDTH: usize = 4;
-
-    #[inline(always)]
-    fn splat(x: f32) -> Self {
-        f32x4::splat(x)
-    }
-
-    #[inline(always)]
-    fn sin_cos(self) -> (Self, Self) {
-        f32x4::sin_cos(self)
-    }
-
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        f32x4::max(self, other)
-    }
-
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        f32x4::min(self, other)
-    }
-
-    #[inline(always)]
-    fn abs(self) -> Self {
-        f32x4::abs(self)
-    }
-
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        f32x4::sqrt(self)
-    }
-
-    #[inline(always)]
-    fn any_le(self, other: Self) -> bool {
-        self.simd_le(other).any()
-    }
-
-    #[inline(always)]
-    fn lane_max(self) -> f32 {
-        self.to_array()
-            .into_iter()
-            .fold(f32::NEG_INFINITY, f32::max)
-    }
-
-    #[inline(always)]
-    fn mul_add(self, a: Self, b: Self) -> Self {
-        f32x4::mul_add(self, a, b)
-    }
-}
+wide_lanes!(f32x8, 8);
+wide_lanes!(f32x4, 4);
 
 /// Eight `f32` lanes as a plain array, for code compiled with wider vector instructions
 /// than the build's baseline: the compiler vectorizes its lane-wise loops for the target

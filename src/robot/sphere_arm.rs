@@ -5,7 +5,7 @@ use super::collider::RobotCollider;
 use super::model::Robot;
 use super::simd_fk::{LanePose, SimdKinematics};
 use crate::collision::{Lanes, SphereScene};
-use single::{BoundChunk, Chunk, PairRow};
+use single::Single;
 
 mod single;
 
@@ -29,8 +29,6 @@ struct SphereLink {
     bound: Sphere,
     /// Its spheres, a range of [`SphereArm::spheres`].
     spheres: std::ops::Range<usize>,
-    /// The same spheres four at a time, a range of [`SphereArm::chunks`].
-    chunks: std::ops::Range<usize>,
 }
 
 /// Buffers of one query (joint frames and link bounding-sphere centres); keep one per
@@ -72,13 +70,10 @@ pub struct SphereArm {
     kinematics: SimdKinematics,
     links: Vec<SphereLink>,
     spheres: Vec<Sphere>,
-    /// Every link's spheres in chunks of four (the single-configuration check).
-    chunks: Vec<Chunk>,
-    /// The links' bounding spheres four at a time (the single-configuration check).
-    bound_chunks: Vec<BoundChunk>,
-    /// The self pairs by link and chunk of partners (the single-configuration check).
-    pair_rows: Vec<PairRow>,
     pairs: Vec<(usize, usize)>,
+    /// The same spheres, bounds and pairs in four-lane form (derived from the fields
+    /// above): the single-configuration check's.
+    single: Single,
 }
 
 impl SphereArm {
@@ -101,7 +96,6 @@ impl SphereArm {
         let kinematics = SimdKinematics::try_new(robot, variables, template)?;
         let mut links = Vec::new();
         let mut spheres = Vec::new();
-        let mut chunks = Vec::new();
         let mut index = vec![usize::MAX; robot.links().len()];
         for (link, slot) in index.iter_mut().enumerate() {
             let shapes = collider.link_shapes(link);
@@ -118,14 +112,11 @@ impl SphereArm {
                 spheres.push(Sphere { c, r });
             }
             *slot = links.len();
-            let first_chunk = chunks.len();
-            chunks.extend(Chunk::of(&spheres[start..]));
             links.push(SphereLink {
                 link,
                 frame,
                 bound: bounding(&spheres[start..]),
                 spheres: start..spheres.len(),
-                chunks: first_chunk..chunks.len(),
             });
         }
         let pairs: Vec<(usize, usize)> = collider
@@ -133,17 +124,13 @@ impl SphereArm {
             .iter()
             .map(|&(a, b)| (index[a], index[b]))
             .collect();
-        let radii: Vec<f32> = links.iter().map(|l| l.bound.r).collect();
-        let bounds: Vec<Sphere> = links.iter().map(|l| l.bound).collect();
-        let frames: Vec<usize> = links.iter().map(|l| l.frame).collect();
+        let single = Single::of(&links, &spheres, &pairs);
         Some(Self {
             kinematics,
-            bound_chunks: BoundChunk::of(&bounds, &frames),
-            pair_rows: PairRow::of(&pairs, &radii),
             links,
             spheres,
-            chunks,
             pairs,
+            single,
         })
     }
 
@@ -156,15 +143,10 @@ impl SphereArm {
         };
         let mut out = self.clone();
         out.spheres = self.spheres.iter().map(grow).collect();
-        out.chunks = self.chunks.iter().map(|c| c.inflated(margin)).collect();
         for l in &mut out.links {
             l.bound = grow(&l.bound);
         }
-        let radii: Vec<f32> = out.links.iter().map(|l| l.bound.r).collect();
-        let bounds: Vec<Sphere> = out.links.iter().map(|l| l.bound).collect();
-        let frames: Vec<usize> = out.links.iter().map(|l| l.frame).collect();
-        out.bound_chunks = BoundChunk::of(&bounds, &frames);
-        out.pair_rows = PairRow::of(&out.pairs, &radii);
+        out.single = Single::of(&out.links, &out.spheres, &out.pairs);
         out
     }
 

@@ -3,7 +3,7 @@
 //! spheres four at a time in [`f32x4`] lanes — a link's spheres against an obstacle, and
 //! one link's sphere against four of the other's.
 
-use super::{Sphere, SphereArm};
+use super::{Sphere, SphereArm, SphereLink};
 use crate::collision::{Lanes, SphereScene};
 use crate::robot::simd_fk::RowPose;
 use wide::f32x4;
@@ -11,7 +11,7 @@ use wide::f32x4;
 /// Four spheres of one link in its joint frame (a link's last chunk repeats its last
 /// sphere: a repeated sphere answers as the sphere does).
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Chunk {
+struct Chunk {
     x: f32x4,
     y: f32x4,
     z: f32x4,
@@ -20,7 +20,7 @@ pub(super) struct Chunk {
 
 impl Chunk {
     /// `spheres` in chunks of four.
-    pub(super) fn of(spheres: &[Sphere]) -> Vec<Self> {
+    fn of(spheres: &[Sphere]) -> Vec<Self> {
         spheres
             .chunks(4)
             .map(|c| {
@@ -36,20 +36,12 @@ impl Chunk {
             })
             .collect()
     }
-
-    /// The same spheres with radii grown by `margin` (never below zero).
-    pub(super) fn inflated(&self, margin: f32) -> Self {
-        Self {
-            r: (self.r + f32x4::splat(margin)).max(f32x4::splat(0.0)),
-            ..*self
-        }
-    }
 }
 
 /// Four links' bounding spheres: their joint frames, centres in them and radii, and
 /// which of the four lanes are links (the last chunk repeats the last link).
 #[derive(Clone, Copy, Debug)]
-pub(super) struct BoundChunk {
+struct BoundChunk {
     frames: [usize; 4],
     c: [f32x4; 3],
     r: f32x4,
@@ -57,19 +49,18 @@ pub(super) struct BoundChunk {
 }
 
 impl BoundChunk {
-    /// The bounding spheres `bounds` (each in joint frame `frames[k]`) in chunks of four.
-    pub(super) fn of(bounds: &[Sphere], frames: &[usize]) -> Vec<Self> {
-        (0..bounds.len().div_ceil(4))
+    /// The bounding spheres of `links` in chunks of four.
+    fn of(links: &[SphereLink]) -> Vec<Self> {
+        (0..links.len().div_ceil(4))
             .map(|j| {
-                let at = |lane: usize| (4 * j + lane).min(bounds.len() - 1);
-                let lanes = |f: &dyn Fn(&Sphere) -> f32| {
-                    f32x4::from([0, 1, 2, 3].map(|l| f(&bounds[at(l)])))
-                };
+                let at = |lane: usize| &links[(4 * j + lane).min(links.len() - 1)];
+                let lanes =
+                    |f: &dyn Fn(&Sphere) -> f32| f32x4::from([0, 1, 2, 3].map(|l| f(&at(l).bound)));
                 Self {
-                    frames: [0, 1, 2, 3].map(|l| frames[at(l)]),
+                    frames: [0, 1, 2, 3].map(|l| at(l).frame),
                     c: [lanes(&|s| s.c[0]), lanes(&|s| s.c[1]), lanes(&|s| s.c[2])],
                     r: lanes(&|s| s.r),
-                    lanes: (1u32 << (bounds.len() - 4 * j).min(4)) - 1,
+                    lanes: (1u32 << (links.len() - 4 * j).min(4)) - 1,
                 }
             })
             .collect()
@@ -79,7 +70,7 @@ impl BoundChunk {
 /// The self pairs of one link `a` with up to four links of one chunk of links: `a`'s
 /// bounding sphere against theirs in one test.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct PairRow {
+struct PairRow {
     a: usize,
     chunk: usize,
     /// The lanes of the chunk that are `a`'s partners.
@@ -89,8 +80,8 @@ pub(super) struct PairRow {
 }
 
 impl PairRow {
-    /// `pairs` (indices of links whose bounding radii are `radii`) as rows.
-    pub(super) fn of(pairs: &[(usize, usize)], radii: &[f32]) -> Vec<Self> {
+    /// `pairs` (indices into `links`) as rows.
+    fn of(pairs: &[(usize, usize)], links: &[SphereLink]) -> Vec<Self> {
         let mut rows: Vec<Self> = Vec::new();
         for &(a, b) in pairs {
             let (chunk, lane) = (b / 4, b % 4);
@@ -109,10 +100,45 @@ impl PairRow {
             let row = &mut rows[at];
             row.partners |= 1 << lane;
             let mut reach2 = row.reach2.to_array();
-            reach2[lane] = (radii[a] + radii[b]).powi(2);
+            reach2[lane] = (links[a].bound.r + links[b].bound.r).powi(2);
             row.reach2 = f32x4::from(reach2);
         }
         rows
+    }
+}
+
+/// A sphere model's spheres, link bounds and self pairs in the four-lane form of the
+/// single-configuration check.
+#[derive(Clone, Debug)]
+pub(super) struct Single {
+    /// Every link's spheres in chunks of four.
+    chunks: Vec<Chunk>,
+    /// Per link, its range of `chunks`.
+    link_chunks: Vec<std::ops::Range<usize>>,
+    /// The links' bounding spheres four at a time.
+    bounds: Vec<BoundChunk>,
+    /// The self pairs by link and chunk of partners.
+    pairs: Vec<PairRow>,
+}
+
+impl Single {
+    /// The four-lane form of `links` (their spheres ranges of `spheres`) and `pairs`.
+    pub(super) fn of(links: &[SphereLink], spheres: &[Sphere], pairs: &[(usize, usize)]) -> Self {
+        let mut chunks = Vec::new();
+        let link_chunks = links
+            .iter()
+            .map(|l| {
+                let first = chunks.len();
+                chunks.extend(Chunk::of(&spheres[l.spheres.clone()]));
+                first..chunks.len()
+            })
+            .collect();
+        Self {
+            chunks,
+            link_chunks,
+            bounds: BoundChunk::of(links),
+            pairs: PairRow::of(pairs, links),
+        }
     }
 }
 
@@ -194,11 +220,11 @@ impl SphereArm {
         } = scratch;
         placed.clear();
         placed.resize(self.links.len(), false);
-        centers.resize(self.chunks.len(), [f32x4::splat(0.0); 3]);
+        centers.resize(self.single.chunks.len(), [f32x4::splat(0.0); 3]);
         // The bounds' centres four links at a time: row i of their four frames,
         // transposed, holds coordinate i's coefficients lane by lane.
         bounds.clear();
-        for chunk in &self.bound_chunks {
+        for chunk in &self.single.bounds {
             let [f0, f1, f2, f3] = chunk.frames.map(|f| &frames[f]);
             let c = &chunk.c;
             bounds.push(std::array::from_fn(|i| {
@@ -208,7 +234,7 @@ impl SphereArm {
         }
         // Four links' bounds against each obstacle they may reach, then a hit link's
         // spheres against that obstacle.
-        for (j, (chunk, &[x, y, z])) in self.bound_chunks.iter().zip(bounds.iter()).enumerate() {
+        for (j, (chunk, &[x, y, z])) in self.single.bounds.iter().zip(bounds.iter()).enumerate() {
             let reach = SphereScene::reach(x, y, z, chunk.r).lane_max();
             let r = chunk.r;
             let (low, high) = ([x - r, y - r, z - r], [x + r, y + r, z + r]);
@@ -232,11 +258,8 @@ impl SphereArm {
                     let k = 4 * j + hit.trailing_zeros() as usize;
                     hit &= hit - 1;
                     self.place_chunks(k, frames, centers, placed);
-                    let l = &self.links[k];
-                    for (c, &[x, y, z]) in self.chunks[l.chunks.clone()]
-                        .iter()
-                        .zip(&centers[l.chunks.clone()])
-                    {
+                    let at = self.single.link_chunks[k].clone();
+                    for (c, &[x, y, z]) in self.single.chunks[at.clone()].iter().zip(&centers[at]) {
                         if p.hits(x, y, z, c.r) {
                             return true;
                         }
@@ -261,18 +284,15 @@ impl SphereArm {
             return;
         }
         placed[k] = true;
-        let l = &self.links[k];
-        let m = frames[l.frame].map(|row| row.to_array());
+        let m = frames[self.links[k].frame].map(|row| row.to_array());
         let s = |i: usize, j: usize| f32x4::splat(m[i][j]);
         let rows = [
             [s(0, 0), s(0, 1), s(0, 2), s(0, 3)],
             [s(1, 0), s(1, 1), s(1, 2), s(1, 3)],
             [s(2, 0), s(2, 1), s(2, 2), s(2, 3)],
         ];
-        for (c, out) in self.chunks[l.chunks.clone()]
-            .iter()
-            .zip(&mut centers[l.chunks.clone()])
-        {
+        let at = self.single.link_chunks[k].clone();
+        for (c, out) in self.single.chunks[at.clone()].iter().zip(&mut centers[at]) {
             *out = rows.map(|r| r[0].mul_add(c.x, r[1].mul_add(c.y, r[2].mul_add(c.z, r[3]))));
         }
     }
@@ -287,7 +307,7 @@ impl SphereArm {
     ) -> bool {
         // One link's bound against four partners' at a time; the spheres of the pairs
         // whose bounds meet.
-        for row in &self.pair_rows {
+        for row in &self.single.pairs {
             let [x, y, z] = bounds[row.chunk];
             let [ax, ay, az] = bound_of(bounds, row.a).map(f32x4::splat);
             let (dx, dy, dz) = (x - ax, y - ay, z - az);
@@ -317,15 +337,15 @@ impl SphereArm {
         centers: &mut [Placed],
         placed: &mut [bool],
     ) -> bool {
-        let (la, lb) = (&self.links[a], &self.links[b]);
+        let (at_a, at_b) = (&self.single.link_chunks[a], &self.single.link_chunks[b]);
         self.place_chunks(a, frames, centers, placed);
         self.place_chunks(b, frames, centers, placed);
         // Link a's spheres that reach into b's bound, each against all of b's.
         let [bx, by, bz] = bound_of(bounds, b).map(f32x4::splat);
-        let br = f32x4::splat(lb.bound.r);
-        for (ca, pa) in self.chunks[la.chunks.clone()]
+        let br = f32x4::splat(self.links[b].bound.r);
+        for (ca, pa) in self.single.chunks[at_a.clone()]
             .iter()
-            .zip(&centers[la.chunks.clone()])
+            .zip(&centers[at_a.clone()])
         {
             let (dx, dy, dz) = (pa[0] - bx, pa[1] - by, pa[2] - bz);
             let reach = ca.r + br;
@@ -339,9 +359,9 @@ impl SphereArm {
                 let sy = f32x4::splat(pa[1].to_array()[lane]);
                 let sz = f32x4::splat(pa[2].to_array()[lane]);
                 let sr = f32x4::splat(ca.r.to_array()[lane]);
-                for (cb, pb) in self.chunks[lb.chunks.clone()]
+                for (cb, pb) in self.single.chunks[at_b.clone()]
                     .iter()
-                    .zip(&centers[lb.chunks.clone()])
+                    .zip(&centers[at_b.clone()])
                 {
                     let (dx, dy, dz) = (pb[0] - sx, pb[1] - sy, pb[2] - sz);
                     let reach = cb.r + sr;
