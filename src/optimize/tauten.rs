@@ -13,7 +13,9 @@
 //! smooths, string-pulls and cuts corners in rounds until a round gains nothing.
 
 use super::deadline::past_deadline;
-use super::passes::{cut_corners, improves, reduce, smooth, within_deviation};
+use super::passes::{
+    Stuck, cut_corners_remembering, improves, reduce, smooth_remembering, within_deviation,
+};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
 
@@ -88,6 +90,9 @@ pub fn tauten<S: StateSpace>(
     }
     drop_straight(problem, &mut out);
     let mut step = FIRST_STEP * extent;
+    // The vertices smoothing and corner cuts could not move (see `Stuck`): the rounds
+    // retry every bend, most of them unchanged since the last round.
+    let (mut stuck, mut uncut) = (Stuck::default(), Stuck::default());
     for _ in 0..MAX_ROUNDS {
         // A time limit reached: the caller discards what this check would give.
         if past_deadline() {
@@ -95,16 +100,10 @@ pub fn tauten<S: StateSpace>(
         }
         let before = problem.path_cost(&out);
         reduce(problem, &mut out, max_deviation);
-        smooth(problem, &mut out, 4, 8, max_deviation);
+        smooth_remembering(problem, &mut out, 4, 8, max_deviation, &mut stuck);
         let slid = compass(problem, &mut out, step, max_deviation) + slide(&mut out, step);
-        cut_corners(
-            problem,
-            &mut out,
-            1e-7 * extent,
-            1e-5 * extent,
-            max_vertices,
-            max_deviation,
-        );
+        let options = (1e-7 * extent, 1e-5 * extent, max_deviation);
+        cut_corners_remembering(problem, &mut out, options, max_vertices, &mut uncut);
         drop_straight(problem, &mut out);
         let after = problem.path_cost(&out);
         if slid == 0 {

@@ -1,6 +1,6 @@
 //! The corner-cutting pass.
 
-use super::{improves, on_check_grid, within_deviation};
+use super::{Stuck, improves, on_check_grid, within_deviation};
 use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
@@ -39,6 +39,21 @@ pub fn cut_corners<S: StateSpace>(
     max_vertices: usize,
     max_deviation: f64,
 ) -> usize {
+    let mut stuck = Stuck::default();
+    let options = (min_gain, min_length, max_deviation);
+    cut_corners_remembering(problem, path, options, max_vertices, &mut stuck)
+}
+
+/// [`cut_corners`] with its `(min_gain, min_length, max_deviation)`, skipping the
+/// vertices `stuck` holds and adding those it cannot cut; keep one `stuck` for calls
+/// with the same problem and options.
+pub(crate) fn cut_corners_remembering<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    (min_gain, min_length, max_deviation): (f64, f64, f64),
+    max_vertices: usize,
+    stuck: &mut Stuck,
+) -> usize {
     let space = &problem.space;
     let min_length = min_length.max(f64::MIN_POSITIVE);
     let mut cuts = 0;
@@ -50,6 +65,11 @@ pub fn cut_corners<S: StateSpace>(
         // Dropping v altogether gains the most; no cut can gain more.
         let chord = space.distance(a, b);
         if !improves(chord, old) || old - chord <= min_gain {
+            i += 1;
+            continue;
+        }
+        let key = Stuck::key(space, a, v, b);
+        if stuck.holds(&key) {
             i += 1;
             continue;
         }
@@ -92,7 +112,10 @@ pub fn cut_corners<S: StateSpace>(
                 cuts += 1;
                 i += 2;
             }
-            None => i += 1,
+            None => {
+                stuck.insert(key);
+                i += 1;
+            }
         }
     }
     cuts
@@ -147,6 +170,27 @@ mod tests {
         assert_eq!(path.len(), 4);
         assert!(p.path_cost(&path) < p.path_cost(&before) - 1e-3);
         assert_invariants(&p, &before, &path);
+    }
+
+    #[test]
+    fn remembering_the_uncut_vertices_changes_no_cut() {
+        let p = world();
+        let apex = 5.0 + 4.0 * (0.25f64).asin().tan() + 1e-3;
+        let mut skipped = 0;
+        for before in [zigzag(), vec![[1.0, 5.0], [5.0, apex], [9.0, 5.0]]] {
+            let (mut plain, mut remembered) = (before.clone(), before.clone());
+            let mut stuck = Stuck::default();
+            let options = (1e-6, 1e-4, f64::INFINITY);
+            for round in 0..8 {
+                let cuts = cut_corners(&p, &mut plain, 1e-6, 1e-4, 100, f64::INFINITY);
+                skipped += usize::from(!stuck.0.is_empty());
+                let remembered_cuts =
+                    cut_corners_remembering(&p, &mut remembered, options, 100, &mut stuck);
+                assert_eq!((cuts, &plain), (remembered_cuts, &remembered), "round {round}");
+            }
+            assert_invariants(&p, &before, &remembered);
+        }
+        assert!(skipped > 0, "no vertex was ever skipped");
     }
 
     #[test]

@@ -101,3 +101,38 @@ pub(crate) fn on_check_grid<S: crate::space::StateSpace>(
     }
     space.interpolate(a, b, t)
 }
+
+/// The vertices a pass could not move, by the vertex and its two neighbours: the moves
+/// of [`smooth`](super::smooth) and [`cut_corners`](super::cut_corners) at a vertex
+/// depend on those three states alone (and the pass's options), so one that failed fails
+/// again until one of them moves. Skipping them gives the same path for far fewer motion
+/// checks: near convergence most vertices are pressed against an obstacle, and each
+/// failed attempt costs every halving's motion checks. One per pass and options.
+#[derive(Debug, Default)]
+pub(crate) struct Stuck(pub(super) std::collections::HashSet<Vec<u64>>);
+
+impl Stuck {
+    /// The key of vertex `v` between `a` and `b`: their coordinates' bits.
+    pub(crate) fn key<S: crate::space::StateSpace>(
+        space: &S,
+        a: &S::State,
+        v: &S::State,
+        b: &S::State,
+    ) -> Vec<u64> {
+        [a, v, b]
+            .into_iter()
+            .flat_map(|s| space.coordinates(s))
+            .map(f64::to_bits)
+            .collect()
+    }
+
+    /// Whether the move of `key` is known to fail.
+    pub(crate) fn holds(&self, key: &[u64]) -> bool {
+        self.0.contains(key)
+    }
+
+    /// Remember that the move of `key` fails.
+    pub(crate) fn insert(&mut self, key: Vec<u64>) {
+        self.0.insert(key);
+    }
+}

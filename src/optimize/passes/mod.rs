@@ -58,4 +58,4 @@ mod edit;
 pub(crate) mod fixtures;
 
 pub use edit::{MIN_GAIN, ROUNDING, within_deviation};
-pub(crate) use edit::{cumulative, improves, not_costlier, on_check_grid};
+pub(crate) use edit::{Stuck, cumulative, improves, not_costlier, on_check_grid};

@@ -1,6 +1,6 @@
 //! The smoothing pass.
 
-use super::{improves, within_deviation};
+use super::{Stuck, improves, within_deviation};
 use crate::optimize::{Pass, PassContext};
 use crate::problem::{Path, Problem};
 use crate::space::StateSpace;
@@ -38,6 +38,19 @@ pub fn smooth<S: StateSpace>(
     halvings: u32,
     max_deviation: f64,
 ) -> usize {
+    smooth_remembering(problem, path, rounds, halvings, max_deviation, &mut Stuck::default())
+}
+
+/// [`smooth`], skipping the vertices `stuck` holds and adding those it fails to move;
+/// keep one `stuck` for calls with the same problem, `halvings` and `max_deviation`.
+pub(crate) fn smooth_remembering<S: StateSpace>(
+    problem: &Problem<S>,
+    path: &mut Path<S>,
+    rounds: usize,
+    halvings: u32,
+    max_deviation: f64,
+    stuck: &mut Stuck,
+) -> usize {
     let n = path.len();
     if n < 3 {
         return 0;
@@ -51,6 +64,10 @@ pub fn smooth<S: StateSpace>(
             let old = space.distance(a, v) + space.distance(v, b);
             if !improves(space.distance(a, b), old) {
                 continue; // nothing to gain: v is (numerically) on the segment a → b
+            }
+            let key = Stuck::key(space, a, v, b);
+            if stuck.holds(&key) {
+                continue;
             }
             let mid = space.interpolate(a, b, 0.5);
             let mut t = 1.0;
@@ -79,6 +96,8 @@ pub fn smooth<S: StateSpace>(
                 path[i] = s;
                 moves += 1;
                 moved = true;
+            } else {
+                stuck.insert(key);
             }
         }
         if !moved {
@@ -127,6 +146,28 @@ mod tests {
         assert_eq!(path.len(), before.len());
         assert!(p.path_cost(&path) < p.path_cost(&before));
         assert_invariants(&p, &before, &path);
+    }
+
+    #[test]
+    fn remembering_the_stuck_vertices_changes_no_move() {
+        let p = world();
+        let pressed = vec![[1.0, 5.0], [3.0, 6.5], [5.0, 8.0], [7.0, 6.5], [9.0, 5.0]];
+        let mut skipped = 0;
+        for before in [zigzag(), pressed] {
+            let (mut plain, mut remembered) = (before.clone(), before.clone());
+            let mut stuck = Stuck::default();
+            for round in 0..12 {
+                let moves = smooth(&p, &mut plain, 2, 6, f64::INFINITY);
+                let known = stuck.0.len();
+                let remembered_moves =
+                    smooth_remembering(&p, &mut remembered, 2, 6, f64::INFINITY, &mut stuck);
+                assert_eq!((moves, &plain), (remembered_moves, &remembered), "round {round}");
+                skipped += usize::from(known > 0);
+            }
+            assert_invariants(&p, &before, &remembered);
+        }
+        // The memory was used: some vertex was stuck before a later call.
+        assert!(skipped > 0);
     }
 
     #[test]
