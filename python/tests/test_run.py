@@ -36,6 +36,9 @@ def test_time_limit_returns_the_anytime_result():
 
 
 def interrupt_after(seconds):
+    # A process started in the background by a shell inherits SIGINT ignored, and Python
+    # then installs no KeyboardInterrupt handler: install it, as an interactive run has it.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(seconds, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     return timer
