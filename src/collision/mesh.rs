@@ -30,6 +30,7 @@ pub struct MeshData {
 /// assert_eq!(mesh.triangles.len(), 1);
 /// assert_eq!(mesh.vertices[1].x, 2.0);
 /// assert!(load_mesh(&dir.join("missing.obj"), [1.0; 3]).is_err());
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn load_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData> {
     let bad = |message: String| Error::Mesh {

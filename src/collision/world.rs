@@ -295,7 +295,9 @@ mod tests {
             },
         )
         .named("crate");
-        World::from_specs(&[spec], &dir).unwrap()
+        let world = World::from_specs(&[spec], &dir).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        world
     }
 
     #[test]

@@ -24,6 +24,7 @@ use tempfile::NamedTempFile;
 /// let file = dir.join("out.json");
 /// pathmodes::io::write_atomic(&file, b"{}").unwrap();
 /// assert_eq!(std::fs::read(&file).unwrap(), b"{}");
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let mut file = AtomicFile::create(path)?;
@@ -51,6 +52,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// let abandoned = pathmodes::io::AtomicFile::create(&dir.join("gone.bin")).unwrap();
 /// drop(abandoned);
 /// assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no temporary file is left");
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub struct AtomicFile {
     path: PathBuf,

@@ -25,6 +25,7 @@ use std::path::{Path, PathBuf};
 /// assert_eq!(resolve_mesh_path("package://my_robot/meshes/a.stl", &dir), dir.join("meshes/a.stl"));
 /// assert_eq!(resolve_mesh_path("meshes/a.stl", &dir), dir.join("meshes/a.stl"));
 /// assert_eq!(resolve_mesh_path("file:///x/a.stl", &dir), Path::new("/x/a.stl"));
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn resolve_mesh_path(filename: &str, base_dir: &Path) -> PathBuf {
     if let Some(rest) = filename.strip_prefix("package://") {

@@ -437,7 +437,7 @@ fn cases() -> Vec<Case> {
 
 #[test]
 fn every_bad_input_gets_its_message_and_exit_code() {
-    let root = std::env::temp_dir().join(format!("pathmodes-bad-input-{}", std::process::id()));
+    let root = common::scratch("bad-input");
     let cases = cases();
     let mut failures = Vec::new();
     for (i, c) in cases.iter().enumerate() {

@@ -13,9 +13,7 @@ fn pathmodes(args: &[&str]) -> Output {
 }
 
 fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("pathmodes-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch("cli").join(name)
 }
 
 #[test]

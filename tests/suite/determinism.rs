@@ -24,8 +24,7 @@ fn modes_json(threads: &str, file: &str, out: &std::path::Path) -> serde_json::V
 
 #[test]
 fn same_seed_same_modes_at_one_and_two_threads() {
-    let dir = std::env::temp_dir().join(format!("pathmodes-det-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch("determinism");
     for file in [
         "worlds/torus.toml",
         "worlds/plane-maze.toml",

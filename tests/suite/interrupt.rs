@@ -36,8 +36,7 @@ fn slow_problem(name: &str, dir: &Path) -> PathBuf {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("interrupt-{}-{name}", std::process::id()));
+    let dir = common::scratch(&format!("interrupt-{name}"));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir

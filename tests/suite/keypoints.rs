@@ -129,8 +129,7 @@ fn arm_results_carry_one_polyline_per_keypoint() {
         }
     }
     // ROS 2 profile: the markers' namespaces are the entities'.
-    let dir = std::env::temp_dir().join(format!("keypoints-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch("keypoints");
     let path = dir.join("ros2.mcap");
     mcap::write_mcap_profile(&set, &path, mcap::McapProfile::Ros2).unwrap();
     let raw = std::fs::read(&path).unwrap();

@@ -18,9 +18,7 @@ fn pathmodes(args: &[&str]) -> Output {
 }
 
 fn scratch() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pathmodes-render-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("render")
 }
 
 fn s(p: &Path) -> &str {

@@ -125,8 +125,7 @@ fn ground_truth_of_the_maze() {
 
 #[test]
 fn verify_command_exit_codes() {
-    let dir = std::env::temp_dir().join(format!("pathmodes-verify-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch("verify");
     let good = dir.join("cup.json");
     let pathmodes = |args: &[&str]| {
         Command::new(env!("CARGO_BIN_EXE_pathmodes"))

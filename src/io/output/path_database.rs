@@ -29,6 +29,7 @@ struct Line {
 /// assert_eq!(paths[0].states, Ok(vec![vec![0.0, 0.0], vec![1.0, 1.0]]));
 /// assert_eq!(paths[1].line, Some(3));
 /// assert!(paths[1].states.is_err());
+/// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn read_path_database(path: &Path) -> Result<Vec<RecordedPath>> {
     let bytes = std::fs::read(path).map_err(|source| Error::Io {

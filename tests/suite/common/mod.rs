@@ -40,9 +40,12 @@ pub fn data(relative: &str) -> PathBuf {
     path
 }
 
-/// A scratch directory for generated files, unique to this test process.
+/// A scratch directory for generated files, unique to this test process: in Cargo's
+/// temporary folder for integration tests (inside `target/`, so that test runs do not
+/// fill the system's temporary folder and `cargo clean` removes them).
 pub fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pathmodes-rigid-{}-{name}", std::process::id()));
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("pathmodes-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("create a scratch directory");
     dir
 }
