@@ -93,6 +93,7 @@ pub fn tauten<S: StateSpace>(
     // The vertices smoothing and corner cuts could not move (see `Stuck`): the rounds
     // retry every bend, most of them unchanged since the last round.
     let (mut stuck, mut uncut) = (Stuck::default(), Stuck::default());
+    let cut_options = (1e-7 * extent, 1e-5 * extent, max_deviation);
     for _ in 0..MAX_ROUNDS {
         // A time limit reached: the caller discards what this check would give.
         if past_deadline() {
@@ -102,8 +103,7 @@ pub fn tauten<S: StateSpace>(
         reduce(problem, &mut out, max_deviation);
         smooth_remembering(problem, &mut out, 4, 8, max_deviation, &mut stuck);
         let slid = compass(problem, &mut out, step, max_deviation) + slide(&mut out, step);
-        let options = (1e-7 * extent, 1e-5 * extent, max_deviation);
-        cut_corners_remembering(problem, &mut out, options, max_vertices, &mut uncut);
+        cut_corners_remembering(problem, &mut out, cut_options, max_vertices, &mut uncut);
         drop_straight(problem, &mut out);
         let after = problem.path_cost(&out);
         if slid == 0 {

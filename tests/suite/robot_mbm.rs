@@ -336,15 +336,10 @@ fn a_search_whose_modes_all_collide_on_the_meshes_plans_on_them() {
     let robot = ArmRobot::load(&files, None).unwrap();
     let meshes = ArmRobot::load(&files, Some("convex-parts")).unwrap();
     let problem = panda_problem(&robot, "cage_panda", 1);
-    let mut params = problem.params().clone();
-    params.seed = 2;
-    params.time_limit = Some(30.0);
-    let set = problem
-        .run(&pathmodes::pipeline::RunOptions {
-            params: Some(params),
-            ..Default::default()
-        })
-        .unwrap();
+    let set = common::arm::run_with(&problem, |p| {
+        p.seed = 2;
+        p.time_limit = Some(30.0);
+    });
     let c = set
         .collision
         .as_ref()
@@ -368,14 +363,7 @@ fn a_named_model_searches_and_returns_uncertified() {
     let robot = ArmRobot::load(&files, Some("spheres")).unwrap();
     assert_eq!(robot.certified_by(), None);
     let problem = panda_problem(&robot, "table_pick_panda", 1);
-    let mut params = problem.params().clone();
-    params.time_limit = Some(0.3);
-    let set = problem
-        .run(&pathmodes::pipeline::RunOptions {
-            params: Some(params),
-            ..Default::default()
-        })
-        .unwrap();
+    let set = common::arm::run_with(&problem, |p| p.time_limit = Some(0.3));
     let collision = set.collision.unwrap();
     assert_eq!(
         (collision.searched.as_str(), collision.certified),

@@ -128,17 +128,25 @@ pub fn mbm_problems(robot: &str) -> Vec<(String, PathBuf, PathBuf)> {
     out
 }
 
-/// `problem` run for 1 s on its default model; asserts that the result says it searched
-/// on the spheres and certified on `convex-parts`, and found at least one mode.
-pub fn certified_run(problem: &pathmodes::io::AnyProblem, what: &str) -> pathmodes::modes::ModeSet {
+/// `problem` run with its own parameters as `edit` changes them.
+pub fn run_with(
+    problem: &pathmodes::io::AnyProblem,
+    edit: impl FnOnce(&mut pathmodes::problem::PlannerParams),
+) -> pathmodes::modes::ModeSet {
     let mut params = problem.params().clone();
-    params.time_limit = Some(1.0);
-    let set = problem
+    edit(&mut params);
+    problem
         .run(&pathmodes::pipeline::RunOptions {
             params: Some(params),
             ..Default::default()
         })
-        .unwrap();
+        .unwrap()
+}
+
+/// `problem` run for 1 s on its default model; asserts that the result says it searched
+/// on the spheres and certified on `convex-parts`, and found at least one mode.
+pub fn certified_run(problem: &pathmodes::io::AnyProblem, what: &str) -> pathmodes::modes::ModeSet {
+    let set = run_with(problem, |p| p.time_limit = Some(1.0));
     let collision = set
         .collision
         .as_ref()
