@@ -6,7 +6,7 @@ use super::{
 };
 use crate::optimize::{PathOptimizer, Simplifier};
 use crate::planners::{RrtConnect, SeedPlanner};
-use crate::problem::Problem;
+use crate::problem::{Path, Problem};
 use crate::roadmap::{PairLimits, SparseRoadmap};
 use crate::space::{PlannerRng, StateSpace};
 use rand::SeedableRng;
@@ -17,6 +17,16 @@ use std::time::Instant;
 /// Roadmaps larger than this get no pair sweep: its all-pairs distances take
 /// `vertices²` memory (8 bytes each, plus 4 for the predecessors).
 const MAX_PAIR_VERTICES: usize = 4000;
+
+/// Roadmaps larger than this get no triple sweep: its candidates take `vertices³` time.
+const MAX_TRIPLE_VERTICES: usize = 400;
+
+/// The triple sweep's budgets (proposals and candidates examined) as a share of the
+/// pair sweep's: on `plane-three-pillars` half finds the same classes as the whole
+/// (seeds 1-10), a quarter misses the shortest slalom in one seed; on the paper's
+/// surfaces, where the triples find no new class, the whole cost 1.14 × the time of
+/// the build without triples, half 1.08 × (`docs/recall.md`).
+const TRIPLE_BUDGET_SHARE: f64 = 0.5;
 
 /// What [`Estimator::with_progress`] calls once per iteration.
 type ProgressObserver<'a> = Box<dyn Fn(&Progress) + Send + Sync + 'a>;
@@ -152,6 +162,8 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
         let mut sample_rng = PlannerRng::seed_from_u64(params.seed);
         let mut iterations = 0u64;
         let mut swept = false;
+        let mut tripled = false;
+        let triples_due = params.final_sweep && params.pair_sweep && params.triple_sweep;
         let mut first_path_s = None;
         if params.seed_planner == SeedPlanner::RrtConnect {
             // Its own random stream, so that the roadmap grows as without a seed.
@@ -171,6 +183,37 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                 first_path_s = Some(started.elapsed().as_secs_f64());
             }
         };
+        // The limits of a sweep through pairs or triples of via vertices.
+        let via_limits = |roadmap: &SparseRoadmap<S>, max_vertices: usize| {
+            let vertices = roadmap.stats().vertices as f64;
+            let per_vertex = |share: f64| (share * vertices).round() as usize;
+            PairLimits {
+                cost_ratio: params
+                    .pair_cost_ratio
+                    .max(1.25 * params.max_cost_ratio.unwrap_or(1.0)),
+                // The guards' spacing (see `roadmap::via_pairs`).
+                separation: problem.delta().max(problem.epsilon()),
+                max_proposals: per_vertex(params.pair_proposals),
+                max_examined: per_vertex(params.pair_candidates),
+                max_vertices,
+            }
+        };
+        // A sweep's proposals in batches, the stop conditions polled between them.
+        let optimizer = &*self.optimizer;
+        let propose_in_batches =
+            |database: &mut ModeDatabase<S>, paths: Vec<Path<S>>, iterations: u64| {
+                const BATCH: usize = 16;
+                let mut paths = paths.into_iter().peekable();
+                while paths.peek().is_some() {
+                    let stopped = stop_now(iterations);
+                    if stopped.is_some() {
+                        return stopped;
+                    }
+                    let batch: Vec<_> = paths.by_ref().take(BATCH).collect();
+                    database.propose_all(problem, optimizer, batch);
+                }
+                None
+            };
         let termination = loop {
             if let Some(t) = stop_now(iterations) {
                 break t;
@@ -199,38 +242,35 @@ impl<'a, S: StateSpace + 'a> Estimator<'a, S> {
                         break t;
                     }
                     if params.pair_sweep {
-                        let vertices = roadmap.stats().vertices as f64;
-                        let per_vertex = |share: f64| (share * vertices).round() as usize;
-                        let limits = PairLimits {
-                            cost_ratio: params
-                                .pair_cost_ratio
-                                .max(1.25 * params.max_cost_ratio.unwrap_or(1.0)),
-                            // The guards' spacing (see `roadmap::via_pairs`).
-                            separation: problem.delta().max(problem.epsilon()),
-                            max_proposals: per_vertex(params.pair_proposals),
-                            max_examined: per_vertex(params.pair_candidates),
-                            max_vertices: MAX_PAIR_VERTICES,
-                        };
+                        let limits = via_limits(&roadmap, MAX_PAIR_VERTICES);
                         let db = &database;
                         let pairs = roadmap
                             .sweep_pairs(problem, limits, |path| !db.has_class_of(problem, path));
-                        let mut pairs = pairs.into_iter().peekable();
-                        let mut stopped = None;
-                        while pairs.peek().is_some() {
-                            stopped = stop_now(iterations);
-                            if stopped.is_some() {
-                                break;
-                            }
-                            let batch: Vec<_> = pairs.by_ref().take(BATCH).collect();
-                            database.propose_all(problem, &*self.optimizer, batch);
-                        }
-                        if let Some(t) = stopped {
+                        if let Some(t) = propose_in_batches(&mut database, pairs, iterations) {
                             break t;
                         }
                     }
                 }
             }
-            let converged = roadmap_done && database.all_converged();
+            // Triples once the pairs' modes have converged (or merged): a triple in a
+            // class the database has is then refused before it costs an optimization.
+            if roadmap_done && swept && triples_due && !tripled && database.all_converged() {
+                tripled = true;
+                let pairs = via_limits(&roadmap, MAX_TRIPLE_VERTICES);
+                let share = |budget: usize| (budget as f64 * TRIPLE_BUDGET_SHARE).round() as usize;
+                let limits = PairLimits {
+                    max_proposals: share(pairs.max_proposals),
+                    max_examined: share(pairs.max_examined),
+                    ..pairs
+                };
+                let db = &database;
+                let triples =
+                    roadmap.sweep_triples(problem, limits, |path| !db.has_class_of(problem, path));
+                if let Some(t) = propose_in_batches(&mut database, triples, iterations) {
+                    break t;
+                }
+            }
+            let converged = roadmap_done && database.all_converged() && (tripled || !triples_due);
             if let Some(t) = stop.check(&RunStatus {
                 started,
                 iterations,

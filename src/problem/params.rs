@@ -97,6 +97,11 @@ pub struct PlannerParams {
     /// classes that bend one way round one obstacle and the other way round the next,
     /// which no path through a single vertex is (an extension of the paper).
     pub pair_sweep: bool,
+    /// With the pair sweep, also propose paths through *triples* of via vertices on
+    /// roadmaps of at most 400 vertices, after the pairs and with budgets of their own
+    /// (half the pairs'): the slaloms with three bends of alternating side, which no
+    /// pair reaches (an extension of the paper).
+    pub triple_sweep: bool,
     /// Pair proposals cost at most this many times the shortest roadmap path (or
     /// 1.25 × `max_cost_ratio`, if larger).
     pub pair_cost_ratio: f64,
@@ -206,6 +211,7 @@ impl Default for PlannerParams {
             n_e: 10,
             final_sweep: true,
             pair_sweep: true,
+            triple_sweep: true,
             pair_cost_ratio: 2.0,
             pair_proposals: 0.5,
             pair_candidates: 3.0,

@@ -8,4 +8,4 @@ mod via_pairs;
 pub use rules::Rule;
 pub use sparse::{RoadmapStats, SparseRoadmap, StepOutcome};
 pub use union_find::UnionFind;
-pub use via_pairs::{PairLimits, pair_sequences};
+pub use via_pairs::{PairLimits, pair_sequences, triple_sequences};

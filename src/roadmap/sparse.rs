@@ -1,6 +1,6 @@
 //! [`SparseRoadmap`]: a visibility roadmap grown one sample at a time.
 
-use super::via_pairs::{PairLimits, pair_sequences};
+use super::via_pairs::{PairLimits, pair_sequences, triple_sequences};
 use super::{Rule, UnionFind};
 use crate::nearest::Gnat;
 use crate::problem::{InterfaceRule, Path, Problem};
@@ -8,6 +8,13 @@ use crate::space::{PlannerRng, StateSpace};
 use petgraph::graph::{NodeIndex, UnGraph};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
+
+/// How many via vertices a sweep's proposals go through.
+#[derive(Clone, Copy)]
+enum Vias {
+    Two,
+    Three,
+}
 
 /// The key of a vertex sequence in the set of proposed ones.
 fn key(seq: &[usize]) -> Vec<u32> {
@@ -382,7 +389,28 @@ impl<S: StateSpace> SparseRoadmap<S> {
         &mut self,
         problem: &Problem<S>,
         limits: PairLimits,
+        keep: impl FnMut(&[S::State]) -> bool,
+    ) -> Vec<Path<S>> {
+        self.sweep_vias(problem, limits, keep, Vias::Two)
+    }
+
+    /// Proposals through triples of via vertices (see [`triple_sequences`]): the
+    /// slaloms with three bends of alternating side. As [`SparseRoadmap::sweep_pairs`].
+    pub fn sweep_triples(
+        &mut self,
+        problem: &Problem<S>,
+        limits: PairLimits,
+        keep: impl FnMut(&[S::State]) -> bool,
+    ) -> Vec<Path<S>> {
+        self.sweep_vias(problem, limits, keep, Vias::Three)
+    }
+
+    fn sweep_vias(
+        &mut self,
+        problem: &Problem<S>,
+        limits: PairLimits,
         mut keep: impl FnMut(&[S::State]) -> bool,
+        vias: Vias,
     ) -> Vec<Path<S>> {
         let (s, g) = (self.start.index(), self.goal.index());
         if !self.components.same(s, g) {
@@ -394,18 +422,17 @@ impl<S: StateSpace> SparseRoadmap<S> {
                 .map(|&v| graph[NodeIndex::new(v)].clone())
                 .collect()
         };
-        let sequences = pair_sequences(
-            graph,
-            s,
-            g,
-            limits,
-            |a, b| {
-                problem
-                    .space
-                    .distance(&graph[NodeIndex::new(a)], &graph[NodeIndex::new(b)])
-            },
-            |seq| !self.proposed.contains(&key(seq)) && keep(&states(seq)),
-        );
+        let distance = |a: usize, b: usize| {
+            problem
+                .space
+                .distance(&graph[NodeIndex::new(a)], &graph[NodeIndex::new(b)])
+        };
+        let proposed = &self.proposed;
+        let keep = |seq: &[usize]| !proposed.contains(&key(seq)) && keep(&states(seq));
+        let sequences = match vias {
+            Vias::Two => pair_sequences(graph, s, g, limits, distance, keep),
+            Vias::Three => triple_sequences(graph, s, g, limits, distance, keep),
+        };
         let out = sequences.iter().map(|seq| states(seq)).collect();
         for seq in &sequences {
             self.proposed.insert(key(seq));

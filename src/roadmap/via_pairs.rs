@@ -128,10 +128,38 @@ pub fn pair_sequences<N: Sync>(
     goal: usize,
     limits: PairLimits,
     distance: impl Fn(usize, usize) -> f64 + Sync,
+    keep: impl FnMut(&[usize]) -> bool,
+) -> Vec<Vec<usize>> {
+    via_sequences::<N, 2>(graph, start, goal, limits, distance, keep)
+}
+
+/// The vertex sequences through *triples* of via vertices, `start → a → b → c → goal`,
+/// cheapest first, pruned and decided as [`pair_sequences`] does: the slaloms with three
+/// bends of alternating side (above the first obstacle, below the second, above the
+/// third), which no pair reaches. Their candidates take `vertices³` time: keep
+/// `limits.max_vertices` to a few hundred.
+pub fn triple_sequences<N: Sync>(
+    graph: &UnGraph<N, f64>,
+    start: usize,
+    goal: usize,
+    limits: PairLimits,
+    distance: impl Fn(usize, usize) -> f64 + Sync,
+    keep: impl FnMut(&[usize]) -> bool,
+) -> Vec<Vec<usize>> {
+    via_sequences::<N, 3>(graph, start, goal, limits, distance, keep)
+}
+
+/// The proposals through `VIAS` (2 or 3) via vertices.
+fn via_sequences<N: Sync, const VIAS: usize>(
+    graph: &UnGraph<N, f64>,
+    start: usize,
+    goal: usize,
+    limits: PairLimits,
+    distance: impl Fn(usize, usize) -> f64 + Sync,
     mut keep: impl FnMut(&[usize]) -> bool,
 ) -> Vec<Vec<usize>> {
     let n = graph.node_count();
-    if n > limits.max_vertices || n < 4 {
+    if n > limits.max_vertices || n < VIAS + 2 {
         return Vec::new();
     }
     let trees: Vec<Tree> = (0..n).into_par_iter().map(|s| dijkstra(graph, s)).collect();
@@ -144,43 +172,119 @@ pub fn pair_sequences<N: Sync>(
     // Ties and rounding: a detour shorter than this is no detour.
     let tol = 1e-9 * best.max(1.0);
     let trees = &trees;
-    let mut candidates: Vec<(f64, u32, u32)> = (0..n)
-        .into_par_iter()
-        .flat_map_iter(|a| {
-            let da = &trees[a].dist;
-            (0..n).filter_map(move |b| {
-                if a == b || a == start || a == goal || b == start || b == goal {
-                    return None;
-                }
-                let c = ds[a] + da[b] + dg[b];
-                if c > bound {
-                    return None;
-                }
-                let redundant = ds[a] + da[b] <= ds[b] + tol || da[b] + dg[b] <= dg[a] + tol;
-                if redundant {
-                    return None;
-                }
-                Some((c, a as u32, b as u32))
+    let inner = |v: usize| v != start && v != goal;
+    let legs = |vias: &[u32]| {
+        let mut seq = walk(&trees[start], vias[0] as usize);
+        for w in vias.windows(2) {
+            seq.extend(
+                walk(&trees[w[0] as usize], w[1] as usize)
+                    .into_iter()
+                    .skip(1),
+            );
+        }
+        let mut back = walk(&trees[goal], vias[vias.len() - 1] as usize);
+        back.reverse();
+        seq.extend(back.into_iter().skip(1));
+        seq
+    };
+    // A leg `u → v → w` is redundant when `v` lies on a shortest `u → w` path (the
+    // sequence is then one with fewer vias in disguise).
+    if VIAS == 2 {
+        let mut candidates: Vec<(f64, [u32; 2])> = (0..n)
+            .into_par_iter()
+            .filter(|&a| inner(a))
+            .flat_map_iter(|a| {
+                let da = &trees[a].dist;
+                (0..n).filter_map(move |b| {
+                    let cost = ds[a] + da[b] + dg[b];
+                    let redundant = ds[a] + da[b] <= ds[b] + tol || da[b] + dg[b] <= dg[a] + tol;
+                    (a != b && inner(b) && cost <= bound && !redundant)
+                        .then_some((cost, [a as u32, b as u32]))
+                })
             })
-        })
+            .collect();
+        candidates.par_sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        let sequences = candidates.iter().map(|(_, vias)| legs(vias));
+        return decide(sequences, n, limits, &distance, &mut keep);
+    }
+    // Triples in the order of their vias' chain `s → a → b → c → g` in the space's
+    // metric, not of their roadmap paths: a sparse roadmap's path of a slalom is far
+    // longer than the slalom (1.3 × in `worlds/plane-three-pillars.toml`), and hundreds
+    // of cheaper ones are detours of classes already found; a detour's vias are far
+    // off, and its chain long. Their number grows as `vertices³` and the budgets are
+    // usually spent on the shortest chains, so they are listed in rounds of chain
+    // length, each round's only when the decisions reach it.
+    let metric: Vec<Vec<f64>> = (0..n)
+        .into_par_iter()
+        .map(|u| (0..n).map(|v| distance(u, v)).collect())
         .collect();
-    candidates.par_sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
-    // Indices into `decided` of the candidates `keep` accepted.
-    let mut accepted: Vec<usize> = Vec::new();
+    let metric = &metric;
+    let round = move |(low, high): (f64, f64)| {
+        let mut candidates: Vec<(f64, [u32; 3])> = (0..n)
+            .into_par_iter()
+            .filter(|&a| inner(a) && metric[start][a] + metric[a][goal] <= high)
+            .flat_map_iter(|a| {
+                let da = &trees[a].dist;
+                (0..n).flat_map(move |b| {
+                    let head = ds[a] + da[b];
+                    let chain = metric[start][a] + metric[a][b];
+                    // `d(b, c) + d(c, g) ≥ d(b, g)`: nothing completes a head this long.
+                    let hopeless = a == b
+                        || !inner(b)
+                        || head + dg[b] > bound
+                        || chain + metric[b][goal] > high
+                        || head <= ds[b] + tol;
+                    let db = &trees[b].dist;
+                    (0..n).filter_map(move |c| {
+                        if hopeless || c == a || c == b || !inner(c) {
+                            return None;
+                        }
+                        let length = chain + metric[b][c] + metric[c][goal];
+                        if length <= low || length > high || head + db[c] + dg[c] > bound {
+                            return None;
+                        }
+                        let redundant =
+                            da[b] + db[c] <= da[c] + tol || db[c] + dg[c] <= dg[b] + tol;
+                        (!redundant).then_some((length, [a as u32, b as u32, c as u32]))
+                    })
+                })
+            })
+            .collect();
+        candidates.par_sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        candidates.into_iter().map(move |(_, vias)| legs(&vias))
+    };
+    // A chain is at least `|s g|` and at most its roadmap path's cost.
+    let mut edges = vec![0.0, metric[start][goal]];
+    while edges[edges.len() - 1] < bound {
+        let last = edges[edges.len() - 1];
+        let next = (last * TRIPLE_ROUND_GROWTH).max(last + tol).min(bound);
+        edges.push(next);
+    }
+    let rounds = edges.windows(2).map(|w| (w[0], w[1])).flat_map(round);
+    decide(rounds, n, limits, &distance, &mut keep)
+}
+
+/// The ratio between the longest chains of two consecutive rounds of triples.
+const TRIPLE_ROUND_GROWTH: f64 = 1.1;
+
+/// Decide `candidates` (vertex sequences on `n` vertices, cheapest first) within the
+/// budgets of `limits`: the sequences `keep` accepted.
+fn decide(
+    candidates: impl Iterator<Item = Vec<usize>>,
+    n: usize,
+    limits: PairLimits,
+    distance: &impl Fn(usize, usize) -> f64,
+    keep: &mut impl FnMut(&[usize]) -> bool,
+) -> Vec<Vec<usize>> {
+    let mut accepted = Vec::new();
     let mut decided: Vec<Vec<usize>> = Vec::new();
     let mut seen = std::collections::HashSet::new();
     let mut on_path = vec![false; n];
     let mut examined = 0;
-    for (_, a, b) in candidates {
+    for seq in candidates {
         if accepted.len() >= limits.max_proposals {
             break;
         }
-        let (a, b) = (a as usize, b as usize);
-        let mut seq = walk(&trees[start], a);
-        seq.extend(walk(&trees[a], b).into_iter().skip(1));
-        let mut back = walk(&trees[goal], b);
-        back.reverse();
-        seq.extend(back.into_iter().skip(1));
         let simple = seq
             .iter()
             .all(|&v| !std::mem::replace(&mut on_path[v], true));
@@ -194,22 +298,19 @@ pub fn pair_sequences<N: Sync>(
         // `keep` about its neighbours again would spend the budget on one class.
         let separated = decided
             .iter()
-            .all(|other| !within(&seq, other, limits.separation, &distance));
+            .all(|other| !within(&seq, other, limits.separation, distance));
         if separated {
             if examined >= limits.max_examined {
                 break;
             }
             examined += 1;
             if keep(&seq) {
-                accepted.push(decided.len());
+                accepted.push(seq.clone());
             }
             decided.push(seq);
         }
     }
     accepted
-        .into_iter()
-        .map(|i| std::mem::take(&mut decided[i]))
-        .collect()
 }
 
 /// Whether every vertex of `a` is within `r` of a vertex of `b` and the other way round.
@@ -225,25 +326,28 @@ fn within(a: &[usize], b: &[usize], r: f64, distance: &impl Fn(usize, usize) -> 
 mod tests {
     use super::*;
 
-    /// A slalom graph: a 5 × 3 grid with 8-neighbour edges (Euclidean lengths) and the
-    /// nodes (1, 1) and (3, 1) removed (two obstacles on the line from start (0, 1) to goal
-    /// (4, 1)). The zig-zag over the first and under the second is a pair path.
-    #[test]
-    fn pairs_are_simple_non_redundant_and_separated() {
+    /// The node of each grid point, by column and row (`None` where an obstacle is).
+    type GridIds = Vec<Vec<Option<NodeIndex>>>;
+
+    /// A slalom graph: a `columns` × 3 grid with 8-neighbour edges (Euclidean lengths)
+    /// and the nodes (x, 1) of odd x removed (obstacles on the line from start (0, 1) to
+    /// goal (columns − 1, 1)), and the grid's node ids.
+    fn slalom_grid(columns: usize) -> (UnGraph<[f64; 2], f64>, GridIds) {
         let mut g: UnGraph<[f64; 2], f64> = UnGraph::default();
-        let mut id = vec![vec![None; 3]; 5];
+        let mut id = vec![vec![None; 3]; columns];
         for (x, col) in id.iter_mut().enumerate() {
             for (y, slot) in col.iter_mut().enumerate() {
-                if y != 1 || (x != 1 && x != 3) {
+                if y != 1 || x % 2 == 0 {
                     *slot = Some(g.add_node([x as f64, y as f64]));
                 }
             }
         }
-        for x in 0..5i32 {
+        let n = columns as i32;
+        for x in 0..n {
             for y in 0..3i32 {
                 for (dx, dy) in [(1, 0), (0, 1), (1, 1), (1, -1)] {
                     let (u, v) = (x + dx, y + dy);
-                    if !(0..5).contains(&u) || !(0..3).contains(&v) {
+                    if !(0..n).contains(&u) || !(0..3).contains(&v) {
                         continue;
                     }
                     if let (Some(a), Some(b)) =
@@ -254,33 +358,56 @@ mod tests {
                 }
             }
         }
-        let node = |x: usize, y: usize| id[x][y].expect("a grid node").index();
-        let (s, t) = (node(0, 1), node(4, 1));
-        let pos: Vec<[f64; 2]> = g.node_weights().copied().collect();
-        let d = |u: usize, v: usize| (pos[u][0] - pos[v][0]).hypot(pos[u][1] - pos[v][1]);
-        let limits = PairLimits {
-            cost_ratio: 2.0,
-            separation: 0.5,
-            max_proposals: 100,
-            max_examined: 1000,
-            max_vertices: 1000,
-        };
-        let seqs = pair_sequences(&g, s, t, limits, d, |_| true);
-        assert!(!seqs.is_empty());
-        for seq in &seqs {
-            assert_eq!(seq[0], s);
-            assert_eq!(*seq.last().unwrap(), t);
+        (g, id)
+    }
+
+    /// Generous limits for the grids: cost up to twice the shortest.
+    const GRID_LIMITS: PairLimits = PairLimits {
+        cost_ratio: 2.0,
+        separation: 0.5,
+        max_proposals: 1000,
+        max_examined: 10_000,
+        max_vertices: 1000,
+    };
+
+    /// That every sequence runs from `s` to `t`, is simple and costs more than
+    /// `shortest` and at most twice as much (`d` the grid's metric).
+    fn assert_simple_detours(
+        seqs: &[Vec<usize>],
+        (s, t): (usize, usize),
+        shortest: f64,
+        d: impl Fn(usize, usize) -> f64,
+    ) {
+        for seq in seqs {
+            assert_eq!((seq[0], *seq.last().unwrap()), (s, t));
             let mut sorted = seq.clone();
             sorted.sort();
             sorted.dedup();
             assert_eq!(sorted.len(), seq.len(), "simple: {seq:?}");
             let cost: f64 = seq.windows(2).map(|w| d(w[0], w[1])).sum();
-            let shortest = 2.0 + 2.0 * 2f64.sqrt();
             assert!(
                 cost <= 2.0 * shortest + 1e-9 && cost > shortest + 1e-9,
                 "{seq:?}"
             );
         }
+    }
+
+    /// Two obstacles: the zig-zag over the first and under the second is a pair path.
+    #[test]
+    fn pairs_are_simple_non_redundant_and_separated() {
+        let (g, id) = slalom_grid(5);
+        let node = |x: usize, y: usize| id[x][y].expect("a grid node").index();
+        let (s, t) = (node(0, 1), node(4, 1));
+        let pos: Vec<[f64; 2]> = g.node_weights().copied().collect();
+        let d = |u: usize, v: usize| (pos[u][0] - pos[v][0]).hypot(pos[u][1] - pos[v][1]);
+        let limits = PairLimits {
+            max_proposals: 100,
+            max_examined: 1000,
+            ..GRID_LIMITS
+        };
+        let seqs = pair_sequences(&g, s, t, limits, d, |_| true);
+        assert!(!seqs.is_empty());
+        assert_simple_detours(&seqs, (s, t), 2.0 + 2.0 * 2f64.sqrt(), d);
         let zigzag = |seq: &Vec<usize>| seq.contains(&node(1, 2)) && seq.contains(&node(3, 0));
         assert!(seqs.iter().any(zigzag), "{seqs:?}");
         // A separation as large as the graph leaves one proposal.
@@ -308,5 +435,31 @@ mod tests {
         };
         pair_sequences(&g, s, t, limits, d, refuse);
         assert!(asked > 1, "{asked}");
+    }
+
+    /// Three obstacles: the slalom over the first, under the second and over the third
+    /// is a triple path (on this grid, ties between shortest legs make it a pair path
+    /// too; on a roadmap, a pair's legs bend thrice only by such chance).
+    #[test]
+    fn triples_reach_the_three_bend_slalom() {
+        let (g, id) = slalom_grid(7);
+        let node = |x: usize, y: usize| id[x][y].expect("a grid node").index();
+        let (s, t) = (node(0, 1), node(6, 1));
+        let pos: Vec<[f64; 2]> = g.node_weights().copied().collect();
+        let d = |u: usize, v: usize| (pos[u][0] - pos[v][0]).hypot(pos[u][1] - pos[v][1]);
+        let limits = GRID_LIMITS;
+        // Passes above the obstacle at column x (row 2 there).
+        let above = |seq: &Vec<usize>, x: usize| seq.contains(&node(x, 2));
+        let below = |seq: &Vec<usize>, x: usize| seq.contains(&node(x, 0));
+        let slalom = |seq: &Vec<usize>| above(seq, 1) && below(seq, 3) && above(seq, 5);
+        let triples = triple_sequences(&g, s, t, limits, d, |_| true);
+        assert!(triples.iter().any(slalom), "{triples:?}");
+        assert_simple_detours(&triples, (s, t), 4.0 + 2.0 * 2f64.sqrt(), d);
+        // On a roadmap above the vertex limit there are none.
+        let small = PairLimits {
+            max_vertices: 10,
+            ..limits
+        };
+        assert!(triple_sequences(&g, s, t, small, d, |_| true).is_empty());
     }
 }
