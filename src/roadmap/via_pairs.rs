@@ -117,6 +117,67 @@ pub struct PairLimits {
     pub max_vertices: usize,
 }
 
+/// Shortest roadmap paths from every vertex, and the bounds of a via search between
+/// `start` and `goal`.
+struct Roads {
+    trees: Vec<Tree>,
+    start: usize,
+    goal: usize,
+    /// Candidates' roadmap cost at most this.
+    bound: f64,
+    /// Ties and rounding: a detour shorter than this is no detour.
+    tol: f64,
+}
+
+impl Roads {
+    /// The search of `limits` on `graph`, or `None` when the graph is too large, has
+    /// fewer than `least` vertices or does not join `start` to `goal`.
+    fn new<N: Sync>(
+        graph: &UnGraph<N, f64>,
+        start: usize,
+        goal: usize,
+        limits: PairLimits,
+        least: usize,
+    ) -> Option<Self> {
+        let n = graph.node_count();
+        if n > limits.max_vertices || n < least {
+            return None;
+        }
+        let trees: Vec<Tree> = (0..n).into_par_iter().map(|s| dijkstra(graph, s)).collect();
+        let best = trees[start].dist[goal];
+        best.is_finite().then(|| Self {
+            trees,
+            start,
+            goal,
+            bound: limits.cost_ratio * best,
+            tol: 1e-9 * best.max(1.0),
+        })
+    }
+
+    /// Whether `v` is neither the start nor the goal.
+    fn inner(&self, v: usize) -> bool {
+        v != self.start && v != self.goal
+    }
+
+    /// The vertex sequence from the start through `vias` to the goal, each leg a
+    /// shortest path.
+    fn legs(&self, vias: &[u32]) -> Vec<usize> {
+        let trees = &self.trees;
+        let mut seq = walk(&trees[self.start], vias[0] as usize);
+        for w in vias.windows(2) {
+            seq.extend(
+                walk(&trees[w[0] as usize], w[1] as usize)
+                    .into_iter()
+                    .skip(1),
+            );
+        }
+        let mut back = walk(&trees[self.goal], vias[vias.len() - 1] as usize);
+        back.reverse();
+        seq.extend(back.into_iter().skip(1));
+        seq
+    }
+}
+
 /// The vertex sequences of the pair proposals on `graph`, cheapest first. `distance` is
 /// the space's metric between two vertices; `keep` is asked about each candidate that
 /// passed the other tests (at most `limits.max_examined` of them), in order, and the
@@ -128,9 +189,31 @@ pub fn pair_sequences<N: Sync>(
     goal: usize,
     limits: PairLimits,
     distance: impl Fn(usize, usize) -> f64 + Sync,
-    keep: impl FnMut(&[usize]) -> bool,
+    mut keep: impl FnMut(&[usize]) -> bool,
 ) -> Vec<Vec<usize>> {
-    via_sequences::<N, 2>(graph, start, goal, limits, distance, keep)
+    let Some(roads) = Roads::new(graph, start, goal, limits, 4) else {
+        return Vec::new();
+    };
+    let (n, roads) = (graph.node_count(), &roads);
+    let (ds, dg, tol) = (&roads.trees[start].dist, &roads.trees[goal].dist, roads.tol);
+    // A leg `u → v → w` is redundant when `v` lies on a shortest `u → w` path (the
+    // sequence is then one with fewer vias in disguise).
+    let mut candidates: Vec<(f64, [u32; 2])> = (0..n)
+        .into_par_iter()
+        .filter(|&a| roads.inner(a))
+        .flat_map_iter(|a| {
+            let da = &roads.trees[a].dist;
+            (0..n).filter_map(move |b| {
+                let cost = ds[a] + da[b] + dg[b];
+                let redundant = ds[a] + da[b] <= ds[b] + tol || da[b] + dg[b] <= dg[a] + tol;
+                (a != b && roads.inner(b) && cost <= roads.bound && !redundant)
+                    .then_some((cost, [a as u32, b as u32]))
+            })
+        })
+        .collect();
+    candidates.par_sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    let sequences = candidates.iter().map(|(_, vias)| roads.legs(vias));
+    decide(sequences, n, limits, &distance, &mut keep)
 }
 
 /// The vertex sequences through *triples* of via vertices, `start → a → b → c → goal`,
@@ -144,69 +227,18 @@ pub fn triple_sequences<N: Sync>(
     goal: usize,
     limits: PairLimits,
     distance: impl Fn(usize, usize) -> f64 + Sync,
-    keep: impl FnMut(&[usize]) -> bool,
-) -> Vec<Vec<usize>> {
-    via_sequences::<N, 3>(graph, start, goal, limits, distance, keep)
-}
-
-/// The proposals through `VIAS` (2 or 3) via vertices.
-fn via_sequences<N: Sync, const VIAS: usize>(
-    graph: &UnGraph<N, f64>,
-    start: usize,
-    goal: usize,
-    limits: PairLimits,
-    distance: impl Fn(usize, usize) -> f64 + Sync,
     mut keep: impl FnMut(&[usize]) -> bool,
 ) -> Vec<Vec<usize>> {
-    let n = graph.node_count();
-    if n > limits.max_vertices || n < VIAS + 2 {
+    let Some(roads) = Roads::new(graph, start, goal, limits, 5) else {
         return Vec::new();
-    }
-    let trees: Vec<Tree> = (0..n).into_par_iter().map(|s| dijkstra(graph, s)).collect();
-    let (ds, dg) = (&trees[start].dist, &trees[goal].dist);
-    let best = ds[goal];
-    if !best.is_finite() {
-        return Vec::new();
-    }
-    let bound = limits.cost_ratio * best;
-    // Ties and rounding: a detour shorter than this is no detour.
-    let tol = 1e-9 * best.max(1.0);
-    let trees = &trees;
-    let inner = |v: usize| v != start && v != goal;
-    let legs = |vias: &[u32]| {
-        let mut seq = walk(&trees[start], vias[0] as usize);
-        for w in vias.windows(2) {
-            seq.extend(
-                walk(&trees[w[0] as usize], w[1] as usize)
-                    .into_iter()
-                    .skip(1),
-            );
-        }
-        let mut back = walk(&trees[goal], vias[vias.len() - 1] as usize);
-        back.reverse();
-        seq.extend(back.into_iter().skip(1));
-        seq
     };
-    // A leg `u → v → w` is redundant when `v` lies on a shortest `u → w` path (the
-    // sequence is then one with fewer vias in disguise).
-    if VIAS == 2 {
-        let mut candidates: Vec<(f64, [u32; 2])> = (0..n)
-            .into_par_iter()
-            .filter(|&a| inner(a))
-            .flat_map_iter(|a| {
-                let da = &trees[a].dist;
-                (0..n).filter_map(move |b| {
-                    let cost = ds[a] + da[b] + dg[b];
-                    let redundant = ds[a] + da[b] <= ds[b] + tol || da[b] + dg[b] <= dg[a] + tol;
-                    (a != b && inner(b) && cost <= bound && !redundant)
-                        .then_some((cost, [a as u32, b as u32]))
-                })
-            })
-            .collect();
-        candidates.par_sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-        let sequences = candidates.iter().map(|(_, vias)| legs(vias));
-        return decide(sequences, n, limits, &distance, &mut keep);
-    }
+    let (n, roads) = (graph.node_count(), &roads);
+    let (ds, dg, tol, bound) = (
+        &roads.trees[start].dist,
+        &roads.trees[goal].dist,
+        roads.tol,
+        roads.bound,
+    );
     // Triples in the order of their vias' chain `s → a → b → c → g` in the space's
     // metric, not of their roadmap paths: a sparse roadmap's path of a slalom is far
     // longer than the slalom (1.3 × in `worlds/plane-three-pillars.toml`), and hundreds
@@ -222,21 +254,21 @@ fn via_sequences<N: Sync, const VIAS: usize>(
     let round = move |(low, high): (f64, f64)| {
         let mut candidates: Vec<(f64, [u32; 3])> = (0..n)
             .into_par_iter()
-            .filter(|&a| inner(a) && metric[start][a] + metric[a][goal] <= high)
+            .filter(|&a| roads.inner(a) && metric[start][a] + metric[a][goal] <= high)
             .flat_map_iter(|a| {
-                let da = &trees[a].dist;
+                let da = &roads.trees[a].dist;
                 (0..n).flat_map(move |b| {
                     let head = ds[a] + da[b];
                     let chain = metric[start][a] + metric[a][b];
                     // `d(b, c) + d(c, g) ≥ d(b, g)`: nothing completes a head this long.
                     let hopeless = a == b
-                        || !inner(b)
+                        || !roads.inner(b)
                         || head + dg[b] > bound
                         || chain + metric[b][goal] > high
                         || head <= ds[b] + tol;
-                    let db = &trees[b].dist;
+                    let db = &roads.trees[b].dist;
                     (0..n).filter_map(move |c| {
-                        if hopeless || c == a || c == b || !inner(c) {
+                        if hopeless || c == a || c == b || !roads.inner(c) {
                             return None;
                         }
                         let length = chain + metric[b][c] + metric[c][goal];
@@ -251,7 +283,9 @@ fn via_sequences<N: Sync, const VIAS: usize>(
             })
             .collect();
         candidates.par_sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-        candidates.into_iter().map(move |(_, vias)| legs(&vias))
+        candidates
+            .into_iter()
+            .map(move |(_, vias)| roads.legs(&vias))
     };
     // A chain is at least `|s g|` and at most its roadmap path's cost.
     let mut edges = vec![0.0, metric[start][goal]];
